@@ -1,0 +1,466 @@
+/**
+ * The schema of a scene (valibot): every field's type, range and length, checked whenever a scene
+ * comes from outside the running app (a link, localStorage, a lesson file). The checks are the
+ * contract of `scene.ts` made executable; nothing from outside reaches the view without passing
+ * here, so the view may trust every number it is given (finite, in range, arrays capped).
+ *
+ * What is checked beyond types: finite numbers only (JSON's `1e999` parses to Infinity), the
+ * ranges and caps in `SCENE_LIMITS`, safe ids, '#rrggbb' colours, unique ids, every object's
+ * `curveId` naming a curve of the scene, Hermite tangents matching the points, speed keys strictly
+ * increasing in t within [0, 1], orientation keys strictly increasing in frame, and unit
+ * quaternions (a norm within `QUATERNION_NORM_TOLERANCE` of 1 is renormalized, anything else is
+ * rejected). Unknown fields are dropped, so a hand-edited extra key is harmless.
+ *
+ * `validateScene` returns a typed result whose message names the field in the form a reader of
+ * the link can follow: "curves[0].points[3][1] must be a finite number".
+ */
+import * as v from 'valibot';
+import type { Scene } from './scene';
+import { SCENE_VERSION } from './scene';
+
+/** Caps of every count and range in a scene. The UI uses them for its own input limits. */
+export const SCENE_LIMITS = {
+  curves: 32,
+  pointsPerCurve: 1000,
+  objects: 128,
+  speedKeys: 1000,
+  orientationKeys: 1000,
+  fitSamples: 2000,
+  fitControlPoints: 1000,
+  beads: 2000,
+  titleCharacters: 200,
+  nameCharacters: 200,
+  notesCharacters: 5000,
+  fpsMin: 1,
+  fpsMax: 240,
+  framesMin: 1,
+  framesMax: 100_000,
+  orderMin: 2,
+  orderMax: 10,
+  /**
+   * |coordinate| bound in scene units. Far beyond any drawn scene, and small enough that squared
+   * lengths and sums of many of them stay far from overflow (1e12 · 1e3 ≪ 1.8e308).
+   */
+  coordinate: 1e6,
+  /** |v| bound of a speed key (path fractions per timeline): a key 1e6 times the mean speed. */
+  speedKeyVelocity: 1e6,
+  /** |y| bound of a CSS cubic-bezier control point; CSS allows any y, no ease needs more. */
+  cssBezierY: 1e3,
+} as const;
+
+/**
+ * A quaternion whose norm is within this of 1 is renormalized on load; beyond it the key is
+ * rejected. 1e-6 accepts quaternions typed with six decimals or produced by float32 code (three.js
+ * buffers, other tools), and rejects anything that is not meant as a rotation.
+ */
+export const QUATERNION_NORM_TOLERANCE = 1e-6;
+
+/**
+ * A norm this close to 1 (a few ulps) counts as unit and the quaternion is kept bit for bit, so
+ * encode → decode is the identity and renormalizing twice changes nothing.
+ */
+const UNIT_NORM_SLACK = 8 * Number.EPSILON;
+
+/** Ids: a letter, then letters, digits, '-' or '_', at most 64 in all (safe in CSS, URLs, DOM). */
+export const ID_PATTERN = /^[A-Za-z][A-Za-z0-9_-]{0,63}$/;
+export const COLOR_PATTERN = /^#[0-9a-fA-F]{6}$/;
+
+const L = SCENE_LIMITS;
+
+// ---- building blocks -----------------------------------------------------------------------
+
+const finiteNumber = v.pipe(v.number('must be a number'), v.finite('must be a finite number'));
+
+const numberIn = (min: number, max: number) =>
+  v.pipe(
+    finiteNumber,
+    v.minValue(min, `must be at least ${min}`),
+    v.maxValue(max, `must be at most ${max}`),
+  );
+
+const integerIn = (min: number, max: number) =>
+  v.pipe(numberIn(min, max), v.integer('must be a whole number'));
+
+const coordinate = v.pipe(
+  finiteNumber,
+  v.check(
+    (x) => Math.abs(x) <= L.coordinate,
+    `must be between -${L.coordinate} and ${L.coordinate}`,
+  ),
+);
+
+const vector = v.pipe(
+  v.strictTuple([coordinate, coordinate, coordinate], 'must be a list of three numbers [x, y, z]'),
+  v.readonly(),
+);
+
+const boolean = v.boolean('must be true or false');
+
+const text = (max: number) =>
+  v.pipe(v.string('must be text'), v.maxLength(max, `must be at most ${max} characters long`));
+
+const id = v.pipe(
+  v.string('must be text'),
+  v.regex(ID_PATTERN, 'must be an id: a letter, then letters, digits, - or _ (at most 64)'),
+);
+
+const color = v.pipe(
+  v.string('must be text'),
+  v.regex(COLOR_PATTERN, "must be a colour written '#rrggbb'"),
+);
+
+const oneOf = <const T extends readonly [string, ...string[]]>(options: T) =>
+  v.picklist(options, `must be one of ${options.map((o) => `'${o}'`).join(', ')}`);
+
+const list = <T extends v.GenericSchema>(item: T, max: number, what: string) =>
+  v.pipe(
+    v.array(item, 'must be a list'),
+    v.maxLength(max, `must have at most ${max} ${what}`),
+    v.readonly(),
+  );
+
+const object = <T extends v.ObjectEntries>(entries: T) => v.object(entries, 'must be an object');
+
+type PathItem = v.IssuePathItem;
+const arrayItem = (input: readonly unknown[], key: number): PathItem => ({
+  type: 'array',
+  origin: 'value',
+  input: input as unknown[],
+  key,
+  value: input[key],
+});
+const objectItem = (input: object, key: string): PathItem => ({
+  type: 'object',
+  origin: 'value',
+  input: input as Record<string, unknown>,
+  key,
+  value: (input as Record<string, unknown>)[key],
+});
+
+// ---- curves --------------------------------------------------------------------------------
+
+export const CurveSpecSchema = v.pipe(
+  object({
+    id,
+    name: text(L.nameCharacters),
+    type: oneOf(['polyline', 'bezier', 'hermite', 'catmull-rom', 'bspline']),
+    points: list(vector, L.pointsPerCurve, 'points'),
+    tangents: list(vector, L.pointsPerCurve, 'tangents'),
+    closed: boolean,
+    catmullRom: v.pipe(
+      object({
+        parametrization: oneOf(['uniform', 'centripetal', 'chordal']),
+        tension: numberIn(0, 1),
+      }),
+      v.readonly(),
+    ),
+    bspline: v.pipe(
+      object({ order: integerIn(L.orderMin, L.orderMax), clamped: boolean }),
+      v.readonly(),
+    ),
+    bezier: v.pipe(object({ mode: oneOf(['single', 'piecewise-cubic']) }), v.readonly()),
+  }),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const curve = dataset.value;
+    if (curve.tangents.length !== 0 && curve.tangents.length !== curve.points.length) {
+      addIssue({
+        message: `must be empty or have one tangent per point (${curve.points.length})`,
+        path: [objectItem(curve, 'tangents')],
+      });
+    }
+  }),
+  v.readonly(),
+);
+
+// ---- speed ---------------------------------------------------------------------------------
+
+const splitTimes = <K extends string>(kind: K) =>
+  v.pipe(
+    object({ kind: v.literal(kind), t1: numberIn(0, 1), t2: numberIn(0, 1) }),
+    v.rawCheck(({ dataset, addIssue }) => {
+      if (dataset.typed && dataset.value.t1 > dataset.value.t2) {
+        addIssue({
+          message: 'must not be less than t1 (the ease-in ends before the ease-out starts)',
+          path: [objectItem(dataset.value, 't2')],
+        });
+      }
+    }),
+    v.readonly(),
+  );
+
+const SpeedKeySchema = v.pipe(
+  object({
+    t: numberIn(0, 1),
+    s: numberIn(0, 1),
+    v: v.nullable(numberIn(-L.speedKeyVelocity, L.speedKeyVelocity)),
+  }),
+  v.readonly(),
+);
+
+const speedKeys = v.pipe(
+  list(SpeedKeySchema, L.speedKeys, 'keys'),
+  v.minLength(2, 'must have at least 2 keys (a start and an end)'),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const keys = dataset.value;
+    for (let i = 1; i < keys.length; i++) {
+      const key = keys[i]!;
+      if (!(key.t > keys[i - 1]!.t)) {
+        addIssue({
+          message: `must be greater than keys[${i - 1}].t (keys are in time order)`,
+          path: [arrayItem(keys, i), objectItem(key, 't')],
+        });
+        return;
+      }
+    }
+  }),
+);
+
+export const SpeedSpecSchema = v.variant(
+  'kind',
+  [
+    v.pipe(object({ kind: v.literal('constant') }), v.readonly()),
+    v.pipe(object({ kind: v.literal('sine') }), v.readonly()),
+    splitTimes('sine-cruise'),
+    splitTimes('parabolic'),
+    v.pipe(object({ kind: v.literal('keys'), keys: speedKeys, monotone: boolean }), v.readonly()),
+    v.pipe(
+      object({
+        kind: v.literal('css'),
+        x1: numberIn(0, 1),
+        y1: numberIn(-L.cssBezierY, L.cssBezierY),
+        x2: numberIn(0, 1),
+        y2: numberIn(-L.cssBezierY, L.cssBezierY),
+      }),
+      v.readonly(),
+    ),
+  ],
+  "must be a speed with kind 'constant', 'sine', 'sine-cruise', 'parabolic', 'keys' or 'css'",
+);
+
+// ---- orientation ---------------------------------------------------------------------------
+
+const quaternion = v.pipe(
+  v.strictTuple(
+    [numberIn(-2, 2), numberIn(-2, 2), numberIn(-2, 2), numberIn(-2, 2)],
+    'must be a quaternion [w, x, y, z]',
+  ),
+  v.check(
+    ([w, x, y, z]) =>
+      Math.abs(Math.sqrt(w * w + x * x + y * y + z * z) - 1) <= QUATERNION_NORM_TOLERANCE,
+    'must be a unit quaternion (w² + x² + y² + z² = 1)',
+  ),
+  v.transform((q): readonly [number, number, number, number] => {
+    const norm = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (Math.abs(norm - 1) <= UNIT_NORM_SLACK) return q;
+    return [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
+  }),
+  v.readonly(),
+);
+
+const OrientationKeySchema = v.pipe(
+  object({ frame: numberIn(0, L.framesMax), q: quaternion }),
+  v.readonly(),
+);
+
+export const OrientationSpecSchema = v.pipe(
+  object({
+    mode: oneOf(['keys', 'tangent']),
+    method: oneOf(['lerp', 'nlerp', 'slerp', 'squad', 'bezier']),
+    longPath: boolean,
+    keys: v.pipe(
+      list(OrientationKeySchema, L.orientationKeys, 'keys'),
+      v.rawCheck(({ dataset, addIssue }) => {
+        if (!dataset.typed) return;
+        const keys = dataset.value;
+        for (let i = 1; i < keys.length; i++) {
+          const key = keys[i]!;
+          if (!(key.frame > keys[i - 1]!.frame)) {
+            addIssue({
+              message: `must be greater than keys[${i - 1}].frame (keys are in frame order)`,
+              path: [arrayItem(keys, i), objectItem(key, 'frame')],
+            });
+            return;
+          }
+        }
+      }),
+    ),
+    ghosts: boolean,
+  }),
+  v.readonly(),
+);
+
+// ---- objects, fit, view, timeline ----------------------------------------------------------
+
+export const MovingObjectSchema = v.pipe(
+  object({
+    id,
+    name: text(L.nameCharacters),
+    curveId: id,
+    shape: oneOf(['arrow', 'box', 'plane']),
+    color,
+    speed: SpeedSpecSchema,
+    orientation: OrientationSpecSchema,
+    trail: boolean,
+  }),
+  v.readonly(),
+);
+
+export const FitSpecSchema = v.pipe(
+  object({
+    samples: list(
+      v.pipe(object({ t: numberIn(-L.framesMax, L.framesMax), p: vector }), v.readonly()),
+      L.fitSamples,
+      'samples',
+    ),
+    order: integerIn(L.orderMin, L.orderMax),
+    controlPoints: integerIn(L.orderMin, L.fitControlPoints),
+    solver: oneOf(['normal-equations', 'qr']),
+  }),
+  v.readonly(),
+);
+
+export const ViewSpecSchema = v.pipe(
+  object({
+    workPlane: oneOf(['xz', 'xy', 'yz']),
+    beads: v.pipe(
+      object({ count: integerIn(0, L.beads), equalU: boolean, equalS: boolean }),
+      v.readonly(),
+    ),
+    controlPolygon: boolean,
+    grid: boolean,
+    axes: boolean,
+    camera: v.pipe(
+      object({ position: vector, target: vector }),
+      v.rawCheck(({ dataset, addIssue }) => {
+        if (!dataset.typed) return;
+        const { position, target } = dataset.value;
+        if (position[0] === target[0] && position[1] === target[1] && position[2] === target[2]) {
+          addIssue({
+            message: 'must differ from camera.target (the camera needs a direction to look)',
+            path: [objectItem(dataset.value, 'position')],
+          });
+        }
+      }),
+      v.readonly(),
+    ),
+  }),
+  v.readonly(),
+);
+
+export const TimelineSchema = v.pipe(
+  object({
+    frames: integerIn(L.framesMin, L.framesMax),
+    fps: numberIn(L.fpsMin, L.fpsMax),
+    loop: boolean,
+    frame: numberIn(0, L.framesMax),
+  }),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (dataset.typed && dataset.value.frame > dataset.value.frames) {
+      addIssue({
+        message: `must be at most timeline.frames (${dataset.value.frames})`,
+        path: [objectItem(dataset.value, 'frame')],
+      });
+    }
+  }),
+  v.readonly(),
+);
+
+// ---- the scene -----------------------------------------------------------------------------
+
+export const SceneSchema = v.pipe(
+  object({
+    version: v.literal(SCENE_VERSION, `must be ${SCENE_VERSION}`),
+    title: text(L.titleCharacters),
+    notes: text(L.notesCharacters),
+    curves: list(CurveSpecSchema, L.curves, 'curves'),
+    objects: list(MovingObjectSchema, L.objects, 'objects'),
+    timeline: TimelineSchema,
+    view: ViewSpecSchema,
+    fit: v.nullable(FitSpecSchema),
+  }),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const scene = dataset.value;
+    const curveIds = new Set<string>();
+    scene.curves.forEach((curve, i) => {
+      if (curveIds.has(curve.id)) {
+        addIssue({
+          message: `'${curve.id}' is used by two curves (ids must be unique)`,
+          path: [objectItem(scene, 'curves'), arrayItem(scene.curves, i), objectItem(curve, 'id')],
+        });
+      }
+      curveIds.add(curve.id);
+    });
+    const objectIds = new Set<string>();
+    scene.objects.forEach((object, i) => {
+      const at = [objectItem(scene, 'objects'), arrayItem(scene.objects, i)] as const;
+      if (objectIds.has(object.id)) {
+        addIssue({
+          message: `'${object.id}' is used by two objects (ids must be unique)`,
+          path: [...at, objectItem(object, 'id')],
+        });
+      }
+      objectIds.add(object.id);
+      if (!curveIds.has(object.curveId)) {
+        addIssue({
+          message: `'${object.curveId}' names no curve of this scene`,
+          path: [...at, objectItem(object, 'curveId')],
+        });
+      }
+    });
+  }),
+  v.readonly(),
+);
+
+export type SceneSchemaOutput = v.InferOutput<typeof SceneSchema>;
+
+// ---- results and messages ------------------------------------------------------------------
+
+export interface ValidationIssue {
+  /** Where, in the notation of the scene text: "curves[0].points[3][1]" ('' for the scene). */
+  readonly path: string;
+  /** The whole sentence, for the user: "curves[0].points[3][1] must be a finite number". */
+  readonly message: string;
+}
+
+export type ValidationResult =
+  | { readonly ok: true; readonly scene: Scene }
+  | { readonly ok: false; readonly issues: readonly [ValidationIssue, ...ValidationIssue[]] };
+
+/** "curves[0].points[3][1]": keys joined by dots, indices in brackets. */
+export function formatPath(path: readonly PathItem[] | undefined): string {
+  let text = '';
+  for (const item of path ?? []) {
+    const key = item.key;
+    if (typeof key === 'number') text += `[${key}]`;
+    else text += text === '' ? String(key) : `.${String(key)}`;
+  }
+  return text;
+}
+
+function describeIssue(issue: v.BaseIssue<unknown>): ValidationIssue {
+  const path = formatPath(issue.path);
+  const last = issue.path?.[issue.path.length - 1];
+  const missing =
+    last !== undefined &&
+    last.type === 'object' &&
+    issue.type === 'object' &&
+    issue.received === 'undefined' &&
+    !Object.prototype.hasOwnProperty.call(last.input, last.key as string);
+  const sentence = missing ? 'is missing' : issue.message;
+  return { path, message: path === '' ? `The scene ${sentence}` : `${path} ${sentence}` };
+}
+
+/**
+ * Check a value of the current version against the schema. The first issue is enough to say
+ * what is wrong, so validation stops there (a hostile 100 000-item list costs one pass, not
+ * 100 000 messages). Versions are the business of `migrate.ts`, which runs first.
+ */
+export function validateScene(value: unknown): ValidationResult {
+  const result = v.safeParse(SceneSchema, value, { abortEarly: true });
+  if (result.success) return { ok: true, scene: result.output };
+  const [first, ...rest] = result.issues;
+  return { ok: false, issues: [describeIssue(first), ...rest.map(describeIssue)] };
+}
