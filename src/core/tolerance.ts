@@ -24,3 +24,10 @@ export const PARAMETER_TOLERANCE = 1e-14;
 
 /** Below this angle (radians) slerp's sin θ in the denominator loses digits; nlerp is used. */
 export const SLERP_SMALL_ANGLE = 1e-6;
+
+/**
+ * Catmull-Rom knot spacings |Pᵢ₊₁ − Pᵢ|^α below this are treated as repeated points (three.js
+ * CatmullRomCurve3's guard, kept at its value 1e-4 so both give the same curve). It is absolute,
+ * not relative: for centripetal spacing it means points closer than 1e-8 scene units.
+ */
+export const CATMULL_ROM_REPEATED_POINT = 1e-4;
