@@ -26,6 +26,55 @@ export const PARAMETER_TOLERANCE = 1e-14;
 export const SLERP_SMALL_ANGLE = 1e-6;
 
 /**
+ * A speed (fractions of the path per unit of normalized time) above −1e-12 is a stop, not a
+ * reversal: a Hermite piece whose slope is exactly 0 at a key evaluates to ≈ −1e-16 beside it,
+ * and the speeds of an ease are O(1). Used by the backward-motion detector of speed keys.
+ */
+export const REVERSE_SPEED_TOLERANCE = 1e-12;
+
+/**
+ * The |x(u) − time| at which browsers stop solving a CSS cubic-bezier (Chromium's
+ * gfx::CubicBezier kBezierEpsilon). Used only to reproduce what a browser shows.
+ */
+export const CSS_BEZIER_BROWSER_EPSILON = 1e-7;
+
+/**
+ * |x(u) − time| to which the distance–time form of a CSS cubic-bezier solves for u: a few ulps
+ * of a time in [0, 1], so s, v and a are consistent to round-off (Newton converges there in 2–4
+ * steps from the browser's first guess).
+ */
+export const CSS_BEZIER_EXACT_EPSILON = 4e-16;
+
+/**
+ * |sin| of the middle Euler angle at or above which the decomposition counts as gimbal lock (the
+ * first and last axes line up, only their sum or difference is defined). three.js's value, kept so
+ * our Euler angles agree with its `Euler.setFromRotationMatrix` there too: |cos| ≈ 4.5e-4 at the
+ * threshold, where atan2 of the two products still has ≈12 good digits.
+ */
+export const EULER_GIMBAL_LOCK_SINE = 0.9999999;
+
+/**
+ * |a + b| of two unit vectors below which they count as opposite in the rotation between them:
+ * any axis perpendicular to a then maps a to within 1e-12 of b, while the true axis (from the
+ * tiny a + b) would carry only ≈4 good digits.
+ */
+export const OPPOSITE_UNIT_VECTORS = 1e-12;
+
+/**
+ * Default u(s) error of the arc-length parametrization's interpolant per cell. 1e-11 leaves a
+ * factor 10 of margin under the 1e-10 target for the spots between the midpoint samples.
+ */
+export const PARAMETRIZATION_TOLERANCE = 1e-11;
+
+/**
+ * A parametrization cell whose quadrature converged but whose u(s) interpolant did not is given
+ * up on (solved per query instead) once it is shorter than this fraction of the curve's length.
+ * Near a cusp u(s) behaves like a square root and no polynomial fits it; 1/256 keeps such
+ * fallback cells to well under 1 % of the queries while the build stays a few levels deep.
+ */
+export const CELL_FALLBACK_FRACTION = 1 / 256;
+
+/**
  * Catmull-Rom knot spacings |Pᵢ₊₁ − Pᵢ|^α below this are treated as repeated points (three.js
  * CatmullRomCurve3's guard, kept at its value 1e-4 so both give the same curve). It is absolute,
  * not relative: for centripetal spacing it means points closer than 1e-8 scene units.

@@ -1,0 +1,79 @@
+/**
+ * What the UI asks of any distance–time function: its values at the frames of a timeline (the
+ * motion trail's dots), its speed extremes (the plots' ranges), whether it ever runs backwards.
+ *
+ * Extremes: v is evaluated at the breakpoints and on a grid of `cells` cells per piece; every
+ * cell where a = v′ changes sign holds a local extremum of v, located by bisection on the exact
+ * a to the last bit of t. A dip narrower than one cell with no sign change at the grid points
+ * could be missed (two extrema in one cell); with 64 cells per piece that needs a wiggle of period
+ * < 1/64 of the piece. Keyed curves have an exact detector, `findBackwardMotion`.
+ */
+import { requireFinite } from '../errors';
+import { REVERSE_SPEED_TOLERANCE } from '../tolerance';
+import type { DistanceTime } from './distance-time';
+
+/** s at frames 0, 1, …, frames (time f / frames). frames ≥ 1, an integer. */
+export function sampleAtFrames(speed: DistanceTime, frames: number): number[] {
+  requireFinite(frames, 'frames');
+  if (!(Number.isInteger(frames) && frames >= 1)) {
+    throw new RangeError(`frames must be a positive integer, got ${frames}`);
+  }
+  return Array.from({ length: frames + 1 }, (_, f) => speed.position(f / frames));
+}
+
+export interface SpeedExtremes {
+  readonly minimum: number;
+  readonly timeOfMinimum: number;
+  readonly maximum: number;
+  readonly timeOfMaximum: number;
+}
+
+export function speedExtremes(speed: DistanceTime, cells = 64): SpeedExtremes {
+  let minimum = Infinity;
+  let maximum = -Infinity;
+  let timeOfMinimum = 0;
+  let timeOfMaximum = 0;
+  const consider = (t: number) => {
+    const v = speed.velocity(t);
+    if (v < minimum) [minimum, timeOfMinimum] = [v, t];
+    if (v > maximum) [maximum, timeOfMaximum] = [v, t];
+  };
+  const breakpoints = speed.breakpoints;
+  for (let piece = 0; piece + 1 < breakpoints.length; piece++) {
+    const start = breakpoints[piece]!;
+    const end = breakpoints[piece + 1]!;
+    // Stay a hair inside the piece so each side of a breakpoint uses its own formula.
+    const inset = (end - start) * 1e-12;
+    const grid = Array.from({ length: cells + 1 }, (_, i) =>
+      i === 0 ? start + inset : i === cells ? end - inset : start + ((end - start) * i) / cells,
+    );
+    grid.forEach(consider);
+    consider(start);
+    for (let i = 0; i < cells; i++) {
+      const a0 = speed.acceleration(grid[i]!);
+      const a1 = speed.acceleration(grid[i + 1]!);
+      if (a0 * a1 < 0) consider(bisectAcceleration(speed, grid[i]!, grid[i + 1]!, a0));
+    }
+  }
+  consider(1);
+  return { minimum, timeOfMinimum, maximum, timeOfMaximum };
+}
+
+/** The largest speed of the function (fractions of the path per unit time). */
+export const maximumSpeed = (speed: DistanceTime): number => speedExtremes(speed).maximum;
+
+/** True when the speed never drops below −REVERSE_SPEED_TOLERANCE (the object never goes back). */
+export const isMonotone = (speed: DistanceTime): boolean =>
+  speedExtremes(speed).minimum >= -REVERSE_SPEED_TOLERANCE;
+
+function bisectAcceleration(speed: DistanceTime, low: number, high: number, aLow: number): number {
+  let a = low;
+  let b = high;
+  for (let i = 0; i < 80; i++) {
+    const middle = 0.5 * (a + b);
+    if (middle <= a || middle >= b) break;
+    if (Math.sign(speed.acceleration(middle)) === Math.sign(aLow)) a = middle;
+    else b = middle;
+  }
+  return 0.5 * (a + b);
+}

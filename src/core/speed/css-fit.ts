@@ -1,0 +1,174 @@
+/**
+ * The CSS cubic-bezier nearest to any distance–time function, for export to a course page.
+ *
+ * Least squares: minimize E(θ) = Σⱼ (Y(tⱼ; θ) − s(tⱼ))² over θ = (x1, y1, x2, y2) with x1, x2 ∈
+ * [0, 1], at the midpoints tⱼ = (j + ½)/m of m equal steps (so E/m is the midpoint rule for
+ * ∫₀¹ (Y − s)² dt, error O(1/m²)). Y(t; θ) is the CSS curve's progress, y(u) where x(u) = t.
+ * Solver: Levenberg–Marquardt (Moré 1978 scaling, diag(JᵀJ)) with steps projected onto the box,
+ * from several starts — the cubic Hermite match of the end speeds (x1 = ⅓, y1 = v(0)/3, x2 = ⅔,
+ * y2 = 1 − v(1)/3, exact when s is a cubic polynomial with s(0) = 0, s(1) = 1) and the five CSS
+ * keywords — keeping the best. The Jacobian is exact, by implicit differentiation of x(u) = t:
+ * ∂u/∂xₖ = −(∂x/∂xₖ)/x′(u), ∂Y/∂xₖ = y′(u) ∂u/∂xₖ, ∂Y/∂yₖ = the Bernstein weight of yₖ.
+ *
+ * A local method: it finds a least-squares point, not provably the global one (the starts make
+ * a miss unlikely). A cubic-bezier always runs from 0 to 1, so a function ending elsewhere is fitted
+ * as well as it can be; the errors say how well.
+ */
+import { CSS_BEZIER_EXACT_EPSILON } from '../tolerance';
+import { cssCubicBezier, type CubicBezierPoints } from './css-cubic-bezier';
+import { CSS_EASING_KEYWORDS } from './css-text';
+import type { DistanceTime } from './distance-time';
+
+export interface CssFit {
+  readonly points: CubicBezierPoints;
+  /** √(E/m): root-mean-square error in s over the sample times. */
+  readonly rmsError: number;
+  /** Largest |Y(tⱼ) − s(tⱼ)| over the sample times. */
+  readonly maxError: number;
+}
+
+export interface CssFitOptions {
+  /** Number m of sample times (default 100). */
+  readonly samples?: number;
+  /** Levenberg–Marquardt iterations per start (default 60). */
+  readonly iterations?: number;
+}
+
+export function fitCssCubicBezier(source: DistanceTime, options: CssFitOptions = {}): CssFit {
+  const m = Math.max(8, Math.floor(options.samples ?? 100));
+  const iterations = options.iterations ?? 60;
+  const times = Array.from({ length: m }, (_, j) => (j + 0.5) / m);
+  const targets = times.map((t) => source.position(t));
+
+  const startSpeed = finiteOr(source.velocity(0), 1);
+  const endSpeed = finiteOr(source.velocity(1), 1);
+  const starts: number[][] = [
+    [1 / 3, startSpeed / 3, 2 / 3, 1 - endSpeed / 3],
+    ...Object.values(CSS_EASING_KEYWORDS).map((p) => [p.x1, p.y1, p.x2, p.y2]),
+  ];
+
+  let best: { theta: number[]; cost: number } | null = null;
+  for (const start of starts) {
+    const result = levenbergMarquardt(clampBox(start), times, targets, iterations);
+    if (best === null || result.cost < best.cost) best = result;
+  }
+  const theta = best!.theta;
+  const curve = cssCubicBezier(theta[0]!, theta[1]!, theta[2]!, theta[3]!);
+  let maxError = 0;
+  times.forEach((t, j) => {
+    maxError = Math.max(maxError, Math.abs(curve.position(t) - targets[j]!));
+  });
+  return {
+    points: { x1: theta[0]!, y1: theta[1]!, x2: theta[2]!, y2: theta[3]! },
+    rmsError: Math.sqrt(best!.cost / m),
+    maxError,
+  };
+}
+
+const finiteOr = (value: number, fallback: number) => (Number.isFinite(value) ? value : fallback);
+
+const clampBox = (theta: readonly number[]): number[] =>
+  theta.map((value, k) => (k % 2 === 0 ? Math.min(1, Math.max(0, value)) : value));
+
+/** Residuals and Jacobian rows at θ; the residual is Y(tⱼ; θ) − s(tⱼ). */
+function residualsAndJacobian(
+  theta: readonly number[],
+  times: readonly number[],
+  targets: readonly number[],
+): { residuals: number[]; jacobian: number[][]; cost: number } {
+  const [x1, y1, x2, y2] = theta as [number, number, number, number];
+  const curve = cssCubicBezier(x1, y1, x2, y2);
+  const residuals: number[] = [];
+  const jacobian: number[][] = [];
+  let cost = 0;
+  times.forEach((t, j) => {
+    const u = curve.solveParameter(t, CSS_BEZIER_EXACT_EPSILON);
+    const w = 1 - u;
+    const b1 = 3 * u * w * w;
+    const b2 = 3 * u * u * w;
+    const y = b1 * y1 + b2 * y2 + u * u * u;
+    const dx = 3 * w * w * x1 + 6 * u * w * (x2 - x1) + 3 * u * u * (1 - x2);
+    const dy = 3 * w * w * y1 + 6 * u * w * (y2 - y1) + 3 * u * u * (1 - y2);
+    // x′ vanishes only at a vertical tangent; there the x-derivatives are dropped (set to 0).
+    const slope = dx > 1e-12 ? dy / dx : 0;
+    const residual = y - targets[j]!;
+    residuals.push(residual);
+    jacobian.push([-slope * b1, b1, -slope * b2, b2]);
+    cost += residual * residual;
+  });
+  return { residuals, jacobian, cost };
+}
+
+function levenbergMarquardt(
+  start: number[],
+  times: readonly number[],
+  targets: readonly number[],
+  iterations: number,
+): { theta: number[]; cost: number } {
+  let theta = start;
+  let current = residualsAndJacobian(theta, times, targets);
+  let damping = 1e-3;
+  for (let iteration = 0; iteration < iterations; iteration++) {
+    const normal = [0, 1, 2, 3].map(() => [0, 0, 0, 0]);
+    const gradient = [0, 0, 0, 0];
+    current.jacobian.forEach((row, j) => {
+      for (let a = 0; a < 4; a++) {
+        gradient[a]! += row[a]! * current.residuals[j]!;
+        for (let b = 0; b < 4; b++) normal[a]![b]! += row[a]! * row[b]!;
+      }
+    });
+    let improved = false;
+    for (let attempt = 0; attempt < 12 && !improved; attempt++) {
+      const system = normal.map((row, a) =>
+        row.map((value, b) => (a === b ? value + damping * Math.max(value, 1e-12) : value)),
+      );
+      const step = solveSmall(
+        system,
+        gradient.map((g) => -g),
+      );
+      if (step === null) {
+        damping *= 4;
+        continue;
+      }
+      const candidate = clampBox(theta.map((value, k) => value + step[k]!));
+      const trial = residualsAndJacobian(candidate, times, targets);
+      if (trial.cost < current.cost) {
+        const gain = current.cost - trial.cost;
+        theta = candidate;
+        current = trial;
+        damping = Math.max(damping / 3, 1e-12);
+        improved = true;
+        if (gain <= 1e-15 * (1 + current.cost)) return { theta, cost: current.cost };
+      } else {
+        damping *= 4;
+      }
+    }
+    if (!improved) break;
+  }
+  return { theta, cost: current.cost };
+}
+
+/** Gaussian elimination with partial pivoting for the 4×4 damped system; null if singular. */
+function solveSmall(matrix: number[][], rhs: number[]): number[] | null {
+  const n = rhs.length;
+  const a = matrix.map((row, i) => [...row, rhs[i]!]);
+  for (let column = 0; column < n; column++) {
+    let pivot = column;
+    for (let row = column + 1; row < n; row++) {
+      if (Math.abs(a[row]![column]!) > Math.abs(a[pivot]![column]!)) pivot = row;
+    }
+    if (!(Math.abs(a[pivot]![column]!) > 1e-300)) return null;
+    [a[column], a[pivot]] = [a[pivot]!, a[column]!];
+    for (let row = column + 1; row < n; row++) {
+      const factor = a[row]![column]! / a[column]![column]!;
+      for (let k = column; k <= n; k++) a[row]![k]! -= factor * a[column]![k]!;
+    }
+  }
+  const solution = new Array<number>(n).fill(0);
+  for (let row = n - 1; row >= 0; row--) {
+    let sum = a[row]![n]!;
+    for (let k = row + 1; k < n; k++) sum -= a[row]![k]! * solution[k]!;
+    solution[row] = sum / a[row]![row]!;
+  }
+  return solution;
+}
