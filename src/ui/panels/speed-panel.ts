@@ -1,9 +1,764 @@
-// Placeholder until the speed panel lands; replaced by its real implementation.
+/**
+ * The speed panel: the ease-curve editor of the selected object's distance–time function s(t)
+ * (the lecture's "Speed control" to "General distance-time functions").
+ *
+ * - The editor plots s(t) with frames on the horizontal axis and the fraction of the path on the
+ *   vertical. A keyed curve shows its keys (drag them; double-click adds one; select and press
+ *   Delete or the button to remove one) and their tangent handles (the velocity at the key). The
+ *   presets with split times show t₁ and t₂ handles; the CSS ease shows its two control points.
+ * - Presets for every function of the core: constant speed, sine, sine with a constant-speed
+ *   middle, constant acceleration, the lecture's example (accelerate to frame 20, cruise to 35,
+ *   stop at 60), CSS cubic-bezier (import and export of the CSS text) and free keys.
+ * - Linked plots of v(t) and a(t) with units; the current-frame cursor in all three plots.
+ * - A warning when the keys make the object run backwards, with the one-click Fritsch–Carlson
+ *   fix; "Pin here" puts a key at the current frame (the distance–time curve goes through every
+ *   pin), and `pinPathPoint` lets the 3D view pin a point the user clicked on the path.
+ *
+ * Every change is a store commit: undoable, and part of the link.
+ */
+import type { BackwardInterval } from '../../core/speed/backward-motion';
+import type { DistanceTime } from '../../core/speed/distance-time';
+import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
+import type { SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
+import {
+  button,
+  checkbox,
+  element,
+  ensurePanelStyle,
+  frameThrottle,
+  labelled,
+  numberInput,
+  setInputValue,
+} from '../plot/dom';
+import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
+import { formatValue } from '../plot/ticks';
+import { formatCssEasing, parseCssEasing } from './speed-css';
+import { speedFunction } from './speed-function';
+import {
+  addKey,
+  asKeys,
+  backwardIntervals,
+  deleteKey,
+  makeMonotone,
+  moveKey,
+  pinSpeedKey,
+  resolvedVelocities,
+  setKeyVelocity,
+  snapToFrame,
+  withSpeed,
+} from './speed-keys';
 
-export function mountSpeedPanel(container: HTMLElement, _context: AppContext): Panel {
-  const heading = document.createElement('h2');
-  heading.textContent = 'speed';
-  container.append(heading);
-  return { dispose: () => heading.remove() };
+/** Length of a tangent handle in the editor's unit square (t and s both in [0, 1]). */
+const TANGENT_HANDLE_LENGTH = 0.08;
+/** Samples per plotted curve (plus both sides of every breakpoint). */
+const PLOT_SAMPLES = 240;
+const CURVE_COLOR = '#1f6feb';
+const KEY_COLOR = '#212529';
+const TANGENT_COLOR = '#ae3ec9';
+const SPLIT_COLOR = '#2f9e44';
+const BACKWARD_COLOR = '#d9480f';
+const DRAG_GESTURE = 'speed-editor-drag';
+
+export type VelocityUnit = 'path-per-frame' | 'path-per-second';
+
+const UNIT_LABELS: Record<VelocityUnit, { v: string; a: string }> = {
+  'path-per-frame': { v: 'path / frame', a: 'path / frame²' },
+  'path-per-second': { v: 'path / s', a: 'path / s²' },
+};
+
+/** The object the panel edits: the selected one, else the first. */
+function editedObject(scene: Scene, context: AppContext): MovingObject | null {
+  const selected = context.getSelection().objectId;
+  return scene.objects.find((o) => o.id === selected) ?? scene.objects[0] ?? null;
+}
+
+/**
+ * Pin "position at frame" from outside the panel (the 3D view, when the user clicks a point on
+ * the path): a key at `frame` with the distance `fraction` ∈ [0, 1] of the path, as one undo step.
+ */
+export function pinPathPoint(
+  store: SceneStore,
+  objectId: string,
+  frame: number,
+  fraction: number,
+): void {
+  store.update((scene) => pinSpeedKey(scene, objectId, frame, fraction));
+}
+
+/** Samples of f over [0, 1] with both sides of every breakpoint (a jump is drawn vertical). */
+function sampleTimes(breakpoints: readonly number[]): number[] {
+  const times: number[] = [];
+  for (let i = 0; i <= PLOT_SAMPLES; i++) times.push(i / PLOT_SAMPLES);
+  for (const b of breakpoints) {
+    if (b > 0) times.push(b - 1e-9);
+    times.push(b);
+  }
+  return times.filter((t) => t >= 0 && t <= 1).sort((a, b) => a - b);
+}
+
+export function mountSpeedPanel(container: HTMLElement, context: AppContext): Panel {
+  ensurePanelStyle();
+  const store = context.store;
+  let selectedKey: number | null = null;
+  let unit: VelocityUnit = 'path-per-frame';
+  let snap = true;
+
+  const root = element('section', '', 'ml-panel ml-speed-panel');
+  root.setAttribute('aria-label', 'Speed: the distance–time curve');
+  const heading = element('p', '', 'ml-note');
+  const empty = element('p', 'No moving object in the scene: add one to shape its speed.');
+
+  // Presets.
+  const presetRow = element('div', '', 'ml-row');
+  presetRow.setAttribute('role', 'group');
+  presetRow.setAttribute('aria-label', 'Distance–time function');
+  const presetButtons = new Map<string, HTMLButtonElement>();
+  const presets: readonly [id: string, label: string, title: string][] = [
+    ['constant', 'Constant', 'Constant speed: s = t'],
+    ['sine', 'Sine', 'Sine ease in / ease out: s = ½(sin(πt − π/2) + 1)'],
+    [
+      'sine-cruise',
+      'Sine + cruise',
+      'Sine ease in until t₁, constant speed, sine ease out after t₂',
+    ],
+    [
+      'parabolic',
+      'Constant acceleration',
+      'Accelerate until t₁, constant speed, decelerate after t₂',
+    ],
+    ['lecture', 'Lecture 20/35/60', 'Accelerate until frame 20, cruise until 35, stop at frame 60'],
+    ['css', 'CSS cubic-bezier', 'A CSS easing: cubic-bezier(x1, y1, x2, y2)'],
+    ['keys', 'Keys', 'Free keys ⟨t, s, v⟩ through a piecewise Hermite curve'],
+  ];
+  for (const [id, label, title] of presets) {
+    const node = button(label, () => applyPreset(id), title);
+    node.dataset.preset = id;
+    presetButtons.set(id, node);
+    presetRow.append(node);
+  }
+
+  // Split times (sine-cruise, parabolic).
+  const splitRow = element('div', '', 'ml-row');
+  const t1Input = numberInput(1, (value) => setSplit('t1', value), { min: 0 });
+  const t2Input = numberInput(1, (value) => setSplit('t2', value), { min: 0 });
+  t1Input.dataset.field = 't1';
+  t2Input.dataset.field = 't2';
+  splitRow.append(labelled('t₁ (frame)', t1Input), labelled('t₂ (frame)', t2Input));
+
+  // CSS import / export.
+  const cssRow = element('div', '', 'ml-row');
+  const cssText = element('input');
+  cssText.type = 'text';
+  cssText.spellcheck = false;
+  cssText.dataset.field = 'css';
+  const cssError = element('p', '', 'ml-error');
+  cssError.setAttribute('role', 'alert');
+  const importCss = () => {
+    const parsed = parseCssEasing(cssText.value);
+    if (!parsed.ok) {
+      cssError.textContent = parsed.message;
+      return;
+    }
+    cssError.textContent = '';
+    commit(parsed.spec);
+  };
+  cssText.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') importCss();
+  });
+  const copyCss = button('Copy CSS', () => {
+    void navigator.clipboard
+      ?.writeText(cssText.value)
+      .then(() => context.notify(`Copied ${cssText.value}`))
+      .catch(() => context.notify('Could not copy: select the text and copy it', 'error'));
+  });
+  cssRow.append(labelled('CSS', cssText), button('Import', importCss), copyCss);
+
+  // The editor.
+  const editorHost = element('div');
+  const editor = createPlot(editorHost, {
+    title: 'Distance–time curve s(t)',
+    x: { label: 't', unit: 'frames' },
+    y: { label: 's', unit: 'fraction of the path' },
+    height: 220,
+    onHandleDrag: (event) => dragHandle(event),
+    onHandleSelect: (id) => {
+      const match = id === null ? null : /^key-(\d+)$/.exec(id);
+      if (id === null || match) selectedKey = match ? Number(match[1]) : null;
+      if (id !== null && /^tangent-(\d+)$/.test(id)) selectedKey = Number(id.slice(8));
+      draw.schedule();
+    },
+    onDoubleClick: (x, y) => addKeyAt(x, y),
+    onKeyDown: (event) => {
+      if ((event.key === 'Delete' || event.key === 'Backspace') && selectedKey !== null) {
+        event.preventDefault();
+        removeSelectedKey();
+      }
+    },
+  });
+
+  // Key tools.
+  const toolRow = element('div', '', 'ml-row');
+  const snapBox = checkbox((checked) => {
+    snap = checked;
+  });
+  snapBox.checked = true;
+  const monotoneBox = checkbox((checked) => {
+    const spec = currentSpec();
+    if (spec?.kind === 'keys') commit({ ...spec, monotone: checked });
+  });
+  const deleteButton = button('Delete key', () => removeSelectedKey(), 'Delete the selected key');
+  const autoButton = button(
+    'Auto tangent',
+    () => {
+      const spec = currentSpec();
+      if (spec?.kind !== 'keys' || selectedKey === null) return;
+      commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, null) });
+    },
+    'Let the curve choose the velocity at the selected key',
+  );
+  const pinButton = button(
+    'Pin here',
+    () => pinHere(),
+    'Add a key at the current frame at the object’s current distance',
+  );
+  toolRow.append(
+    labelled('Snap to frames', snapBox),
+    labelled('Keep monotone', monotoneBox),
+    deleteButton,
+    autoButton,
+    pinButton,
+  );
+
+  // Numeric entry of the selected key.
+  const keyRow = element('div', '', 'ml-row');
+  const keyLabel = element('span');
+  const keyFrame = numberInput(1, (value) => editSelectedKey({ frame: value }), { min: 0 });
+  const keyDistance = numberInput(0.01, (value) => editSelectedKey({ s: value }), {
+    min: 0,
+    max: 1,
+  });
+  const keyVelocity = numberInput(0.1, (value) => editSelectedKey({ v: value }));
+  keyFrame.dataset.field = 'key-frame';
+  keyDistance.dataset.field = 'key-s';
+  keyVelocity.dataset.field = 'key-v';
+  keyRow.append(
+    keyLabel,
+    labelled('frame', keyFrame),
+    labelled('s', keyDistance),
+    labelled('v (path / timeline)', keyVelocity),
+  );
+
+  // Warning and fix.
+  const warning = element('div', '', 'ml-warning');
+  warning.setAttribute('role', 'status');
+  warning.setAttribute('aria-live', 'polite');
+  const warningText = element('span');
+  const fixButton = button('Make monotone', () => {
+    const spec = currentSpec();
+    if (spec?.kind === 'keys') commit(makeMonotone(spec));
+  });
+  fixButton.title = 'Fritsch–Carlson: shrink the tangents so the curve never goes back';
+
+  // Linked plots.
+  const unitRow = element('div', '', 'ml-row');
+  const unitSelect = element('select');
+  for (const [value, labels] of Object.entries(UNIT_LABELS)) {
+    const option = element('option', `${labels.v}, ${labels.a}`);
+    option.value = value;
+    unitSelect.append(option);
+  }
+  unitSelect.addEventListener('change', () => {
+    unit = unitSelect.value as VelocityUnit;
+    draw.schedule();
+  });
+  const trailBox = checkbox((checked) => {
+    const object = editedObject(store.scene, context);
+    if (!object) return;
+    store.update((scene) => ({
+      ...scene,
+      objects: scene.objects.map((o) => (o.id === object.id ? { ...o, trail: checked } : o)),
+    }));
+  });
+  trailBox.dataset.field = 'trail';
+  unitRow.append(
+    labelled('Units', unitSelect),
+    labelled('Motion trail (a dot per frame)', trailBox),
+  );
+  const linkedHost = element('div');
+  const velocityPlot = createPlot(linkedHost, {
+    title: 'Velocity v(t) = ds/dt',
+    x: { label: 't', unit: 'frames' },
+    y: { label: 'v', unit: UNIT_LABELS[unit].v },
+    height: 150,
+  });
+  const accelerationPlot = createPlot(linkedHost, {
+    title: 'Acceleration a(t) = d²s/dt²',
+    x: { label: 't', unit: 'frames' },
+    y: { label: 'a', unit: UNIT_LABELS[unit].a },
+    height: 150,
+  });
+  const help = element(
+    'p',
+    'Drag keys and tangent handles; double-click adds a key; Delete removes the selected one. ' +
+      'With the editor focused, the arrow keys move the selected handle and N / P pick the next ' +
+      'or previous one.',
+    'ml-note',
+  );
+
+  root.append(
+    heading,
+    empty,
+    presetRow,
+    splitRow,
+    cssRow,
+    cssError,
+    editorHost,
+    toolRow,
+    keyRow,
+    warning,
+    unitRow,
+    linkedHost,
+    help,
+  );
+  container.append(root);
+
+  // ---- edits -------------------------------------------------------------------------------
+
+  function currentSpec(): SpeedSpec | null {
+    return editedObject(store.scene, context)?.speed ?? null;
+  }
+
+  function frames(): number {
+    return store.scene.timeline.frames;
+  }
+
+  function commit(spec: SpeedSpec, coalesce?: string): void {
+    const object = editedObject(store.scene, context);
+    if (!object) return;
+    store.update((scene) => withSpeed(scene, object.id, spec), coalesce ? { coalesce } : {});
+  }
+
+  function applyPreset(id: string): void {
+    const spec = currentSpec();
+    if (!spec) return;
+    const split =
+      spec.kind === 'sine-cruise' || spec.kind === 'parabolic'
+        ? { t1: spec.t1, t2: spec.t2 }
+        : { t1: 0.25, t2: 0.75 };
+    selectedKey = null;
+    switch (id) {
+      case 'constant':
+        return commit({ kind: 'constant' });
+      case 'sine':
+        return commit({ kind: 'sine' });
+      case 'sine-cruise':
+        return commit({ kind: 'sine-cruise', ...split });
+      case 'parabolic':
+        return commit({ kind: 'parabolic', ...split });
+      case 'css':
+        return commit(
+          spec.kind === 'css' ? spec : { kind: 'css', x1: 0.25, y1: 0.1, x2: 0.25, y2: 1 },
+        );
+      case 'keys':
+        return commit(asKeys(spec));
+      case 'lecture': {
+        // The example's frames only mean something on a 60-frame timeline: set it in the same step.
+        const object = editedObject(store.scene, context);
+        if (!object) return;
+        const changesTimeline = frames() !== 60;
+        store.update((scene) =>
+          withSpeed(
+            {
+              ...scene,
+              timeline: {
+                ...scene.timeline,
+                frames: 60,
+                frame: Math.min(scene.timeline.frame, 60),
+              },
+            },
+            object.id,
+            { kind: 'parabolic', t1: 20 / 60, t2: 35 / 60 },
+          ),
+        );
+        if (changesTimeline)
+          context.notify('The timeline is now 60 frames long, as in the lecture');
+        return;
+      }
+    }
+  }
+
+  function setSplit(which: 't1' | 't2', frame: number): void {
+    const spec = currentSpec();
+    if (spec?.kind !== 'sine-cruise' && spec?.kind !== 'parabolic') return;
+    const t = Math.min(1, Math.max(0, (snap ? Math.round(frame) : frame) / frames()));
+    const t1 = which === 't1' ? Math.min(t, spec.t2) : spec.t1;
+    const t2 = which === 't2' ? Math.max(t, spec.t1) : spec.t2;
+    commit({ ...spec, t1, t2 });
+  }
+
+  function dragHandle(event: HandleDragEvent): void {
+    const spec = currentSpec();
+    if (!spec) return;
+    const F = frames();
+    const t = event.x / F;
+    if (event.phase !== 'start') {
+      const next = draggedSpec(spec, event.id, t, event.y, F);
+      if (next) commit(next, DRAG_GESTURE);
+    }
+    if (event.phase === 'end') store.endGesture();
+  }
+
+  function draggedSpec(
+    spec: SpeedSpec,
+    id: string,
+    t: number,
+    y: number,
+    F: number,
+  ): SpeedSpec | null {
+    const clampT = (x: number) => Math.min(1, Math.max(0, snap ? snapToFrame(x, F) : x));
+    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
+      if (id === 't1') return { ...spec, t1: Math.min(clampT(t), spec.t2) };
+      if (id === 't2') return { ...spec, t2: Math.max(clampT(t), spec.t1) };
+      return null;
+    }
+    if (spec.kind === 'css') {
+      const x = Math.min(1, Math.max(0, t));
+      const yy = Math.round(y * 1e4) / 1e4;
+      if (id === 'p1') return { ...spec, x1: Math.round(x * 1e4) / 1e4, y1: yy };
+      if (id === 'p2') return { ...spec, x2: Math.round(x * 1e4) / 1e4, y2: yy };
+      return null;
+    }
+    if (spec.kind !== 'keys') return null;
+    const keyMatch = /^key-(\d+)$/.exec(id);
+    if (keyMatch) {
+      const index = Number(keyMatch[1]);
+      selectedKey = index;
+      return { ...spec, keys: moveKey(spec.keys, index, t, y, F, snap) };
+    }
+    const tangentMatch = /^tangent-(\d+)$/.exec(id);
+    if (tangentMatch) {
+      const index = Number(tangentMatch[1]);
+      const key = spec.keys[index];
+      if (!key) return null;
+      const side = index === spec.keys.length - 1 ? -1 : 1;
+      // The handle only sets a direction: keep it on its side of the key, never vertical.
+      let dt = t - key.t;
+      if (dt * side < 1e-3) dt = side * 1e-3;
+      const v = (y - key.s) / dt;
+      return { ...spec, keys: setKeyVelocity(spec.keys, index, Math.round(v * 1e6) / 1e6) };
+    }
+    return null;
+  }
+
+  function addKeyAt(x: number, y: number): void {
+    const spec = currentSpec();
+    if (!spec) return;
+    const F = frames();
+    const keyed = asKeys(spec);
+    const t = snap ? snapToFrame(x / F, F) : x / F;
+    const added = addKey(keyed.keys, t, y);
+    selectedKey = added.index;
+    commit({ ...keyed, keys: added.keys });
+  }
+
+  function removeSelectedKey(): void {
+    const spec = currentSpec();
+    if (spec?.kind !== 'keys' || selectedKey === null) return;
+    const keys = deleteKey(spec.keys, selectedKey);
+    if (!keys) {
+      context.notify('A distance–time curve needs at least two keys', 'error');
+      return;
+    }
+    selectedKey = null;
+    commit({ ...spec, keys });
+  }
+
+  function editSelectedKey(change: { frame?: number; s?: number; v?: number }): void {
+    const spec = currentSpec();
+    if (spec?.kind !== 'keys' || selectedKey === null) return;
+    const key = spec.keys[selectedKey];
+    if (!key) return;
+    const F = frames();
+    if (change.v !== undefined) {
+      commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, change.v) });
+      return;
+    }
+    const t = change.frame !== undefined ? change.frame / F : key.t;
+    const s = change.s !== undefined ? change.s : key.s;
+    commit({ ...spec, keys: moveKey(spec.keys, selectedKey, t, s, F, snap) });
+  }
+
+  function pinHere(): void {
+    const object = editedObject(store.scene, context);
+    if (!object) return;
+    const F = frames();
+    const frame = snap ? Math.round(context.getFrame()) : context.getFrame();
+    const ease = speedFunction(object.speed);
+    const fraction = ease.position(Math.min(1, Math.max(0, frame / F)));
+    store.update((scene) => pinSpeedKey(scene, object.id, frame, fraction));
+    const spec = currentSpec();
+    if (spec?.kind === 'keys')
+      selectedKey = spec.keys.findIndex((k) => k.t === Math.min(1, frame / F));
+  }
+
+  // ---- drawing -----------------------------------------------------------------------------
+
+  const draw = frameThrottle(() => render());
+
+  function render(): void {
+    const scene = store.scene;
+    const object = editedObject(scene, context);
+    const hasObject = object !== null;
+    empty.hidden = hasObject;
+    for (const node of [presetRow, editorHost, toolRow, unitRow, linkedHost, help])
+      node.hidden = !hasObject;
+    if (!object) {
+      splitRow.hidden = cssRow.hidden = keyRow.hidden = true;
+      warning.replaceChildren();
+      heading.textContent = '';
+      return;
+    }
+    const F = scene.timeline.frames;
+    const spec = object.speed;
+    heading.textContent = `${object.name}: ${describe(spec, F)}`;
+    for (const [id, node] of presetButtons) {
+      const lecture =
+        spec.kind === 'parabolic' &&
+        F === 60 &&
+        Math.abs(spec.t1 - 20 / 60) < 1e-12 &&
+        Math.abs(spec.t2 - 35 / 60) < 1e-12;
+      const pressed =
+        id === 'lecture' ? lecture : id === spec.kind && !(lecture && id === 'parabolic');
+      node.setAttribute('aria-pressed', String(pressed));
+    }
+    splitRow.hidden = !(spec.kind === 'sine-cruise' || spec.kind === 'parabolic');
+    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
+      t1Input.max = t2Input.max = String(F);
+      setInputValue(t1Input, formatValue(spec.t1 * F, 6).replace('−', '-'));
+      setInputValue(t2Input, formatValue(spec.t2 * F, 6).replace('−', '-'));
+    }
+    cssRow.hidden = spec.kind !== 'css';
+    if (spec.kind === 'css') setInputValue(cssText, formatCssEasing(spec));
+    else cssError.textContent = '';
+    monotoneBox.checked = spec.kind === 'keys' && spec.monotone;
+    monotoneBox.disabled = spec.kind !== 'keys';
+    trailBox.checked = object.trail;
+    if (spec.kind !== 'keys' || (selectedKey !== null && selectedKey >= spec.keys.length)) {
+      selectedKey = null;
+    }
+    deleteButton.disabled = selectedKey === null;
+    autoButton.disabled = selectedKey === null;
+
+    let ease: DistanceTime;
+    try {
+      ease = speedFunction(spec);
+    } catch (error) {
+      warning.replaceChildren(element('span', `This speed cannot be evaluated: ${String(error)}`));
+      return;
+    }
+    drawEditor(spec, ease, F);
+    drawLinked(ease, F, scene.timeline.fps);
+    drawKeyRow(spec, F);
+    drawWarning(spec, F);
+    setCursor(context.getFrame());
+  }
+
+  function drawEditor(spec: SpeedSpec, ease: DistanceTime, F: number): void {
+    const times = sampleTimes(ease.breakpoints);
+    const curve: PlotPoint[] = times.map((t) => [t * F, ease.position(t)]);
+    const backward = backwardIntervals(spec);
+    const series = [
+      { id: 's', label: 's(t)', color: CURVE_COLOR, points: curve },
+      ...backward.map((interval, i) => ({
+        id: `backward-${i}`,
+        label: i === 0 ? 'runs backwards' : '',
+        color: BACKWARD_COLOR,
+        width: 4,
+        points: times
+          .filter((t) => t >= interval.start && t <= interval.end)
+          .map((t): PlotPoint => [t * F, ease.position(t)]),
+      })),
+    ];
+    const handles: PlotHandle[] = [];
+    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
+      for (const which of ['t1', 't2'] as const) {
+        const t = spec[which];
+        handles.push({
+          id: which,
+          x: t * F,
+          y: ease.position(t),
+          color: SPLIT_COLOR,
+          shape: 'diamond',
+          label: `${which === 't1' ? 't₁' : 't₂'} at frame ${formatValue(t * F)}`,
+        });
+      }
+    } else if (spec.kind === 'css') {
+      handles.push(
+        {
+          id: 'p1',
+          x: spec.x1 * F,
+          y: spec.y1,
+          color: TANGENT_COLOR,
+          shape: 'square',
+          anchor: [0, 0],
+          label: 'first control point',
+        },
+        {
+          id: 'p2',
+          x: spec.x2 * F,
+          y: spec.y2,
+          color: TANGENT_COLOR,
+          shape: 'square',
+          anchor: [F, 1],
+          label: 'second control point',
+        },
+      );
+    } else if (spec.kind === 'keys') {
+      const velocities = resolvedVelocities(spec);
+      spec.keys.forEach((key, i) => {
+        const v = velocities[i] ?? 0;
+        const side = i === spec.keys.length - 1 ? -1 : 1;
+        const dt = (side * TANGENT_HANDLE_LENGTH) / Math.sqrt(1 + v * v);
+        handles.push({
+          id: `tangent-${i}`,
+          x: (key.t + dt) * F,
+          y: key.s + v * dt,
+          color: TANGENT_COLOR,
+          shape: 'square',
+          anchor: [key.t * F, key.s],
+          label: `tangent of key ${i + 1}${key.v === null ? ' (automatic)' : ''}`,
+        });
+      });
+      spec.keys.forEach((key, i) =>
+        handles.push({
+          id: `key-${i}`,
+          x: key.t * F,
+          y: key.s,
+          color: KEY_COLOR,
+          selected: i === selectedKey,
+          label: `key ${i + 1} at frame ${formatValue(key.t * F)}, ${formatValue(key.s * 100)} % of the path`,
+        }),
+      );
+    }
+    let low = 0;
+    let high = 1;
+    for (const [, y] of curve) {
+      if (Number.isFinite(y)) {
+        low = Math.min(low, y);
+        high = Math.max(high, y);
+      }
+    }
+    for (const h of handles) {
+      low = Math.min(low, h.y);
+      high = Math.max(high, h.y);
+    }
+    const pad = 0.04 * (high - low);
+    editor.setAxes({ min: 0, max: F }, { min: low - pad, max: high + pad });
+    editor.setSeries(series);
+    editor.setHandles(handles);
+    editor.setSummary(
+      `Distance–time curve of ${describe(spec, F)}: s goes from ${formatValue(ease.position(0))} ` +
+        `at frame 0 to ${formatValue(ease.position(1))} at frame ${F}. ${handles.length} handles.` +
+        (backward.length > 0 ? ` Runs backwards in ${backward.length} interval(s).` : ''),
+    );
+  }
+
+  function drawLinked(ease: DistanceTime, F: number, fps: number): void {
+    const times = sampleTimes(ease.breakpoints);
+    // v(t) is per unit of normalized time: divide by the duration in the chosen time unit.
+    const duration = unit === 'path-per-frame' ? F : F / fps;
+    const v: PlotPoint[] = times.map((t) => [t * F, ease.velocity(t) / duration]);
+    const a: PlotPoint[] = times.map((t) => [t * F, ease.acceleration(t) / (duration * duration)]);
+    // Vertical tangents of a CSS ease give ±Infinity: the plot breaks the line there.
+    velocityPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].v });
+    accelerationPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].a });
+    velocityPlot.setSeries([{ id: 'v', label: 'v(t)', color: '#0c8599', points: v }]);
+    accelerationPlot.setSeries([{ id: 'a', label: 'a(t)', color: '#e67700', points: a }]);
+  }
+
+  function drawKeyRow(spec: SpeedSpec, F: number): void {
+    keyRow.hidden = spec.kind !== 'keys';
+    if (spec.kind !== 'keys') return;
+    const key: SpeedKey | undefined = selectedKey === null ? undefined : spec.keys[selectedKey];
+    for (const input of [keyFrame, keyDistance, keyVelocity]) input.disabled = key === undefined;
+    if (!key) {
+      keyLabel.textContent = `${spec.keys.length} keys; select one to edit it:`;
+      return;
+    }
+    keyLabel.textContent = `Key ${selectedKey! + 1} of ${spec.keys.length}:`;
+    keyFrame.max = String(F);
+    setInputValue(keyFrame, String(Math.round(key.t * F * 1e6) / 1e6));
+    setInputValue(keyDistance, String(Math.round(key.s * 1e6) / 1e6));
+    const velocities = resolvedVelocities(spec);
+    setInputValue(keyVelocity, String(Math.round((velocities[selectedKey!] ?? 0) * 1e6) / 1e6));
+    keyVelocity.placeholder = key.v === null ? 'auto' : '';
+  }
+
+  function drawWarning(spec: SpeedSpec, F: number): void {
+    const intervals: readonly BackwardInterval[] = backwardIntervals(spec);
+    if (intervals.length === 0) {
+      warning.replaceChildren();
+      return;
+    }
+    const frame = (t: number) => formatValue(t * F, 3);
+    const parts = intervals.map((i) => `between frames ${frame(i.start)} and ${frame(i.end)}`);
+    const byKeys = intervals.some((i) => i.cause === 'keys');
+    const byVelocities = intervals.some((i) => i.cause === 'velocities');
+    let text = `The object runs backwards ${parts.join(', ')}.`;
+    if (byKeys) text += ' Some keys go back in distance: move them up, no tangent can avoid it.';
+    if (byVelocities) text += ' The tangents overshoot:';
+    warningText.textContent = text;
+    warning.replaceChildren(
+      warningText,
+      ...(byVelocities ? [document.createTextNode(' '), fixButton] : []),
+    );
+  }
+
+  function setCursor(frame: number): void {
+    for (const plot of [editor, velocityPlot, accelerationPlot]) plot.setCursor(frame);
+  }
+
+  const unsubscribeStore = store.subscribe(() => draw.schedule());
+  const unsubscribeSelection = context.onSelection(() => {
+    selectedKey = null;
+    draw.schedule();
+  });
+  const unsubscribeFrame = context.onFrame((frame) => setCursor(frame));
+  render();
+  editor.render();
+  velocityPlot.render();
+  accelerationPlot.render();
+
+  return {
+    dispose() {
+      draw.cancel();
+      unsubscribeStore();
+      unsubscribeSelection();
+      unsubscribeFrame();
+      editor.dispose();
+      velocityPlot.dispose();
+      accelerationPlot.dispose();
+      root.remove();
+    },
+  };
+}
+
+/** A line of text naming the function and its parameters in frames. */
+function describe(spec: SpeedSpec, frames: number): string {
+  const f = (t: number) => formatValue(t * frames, 4);
+  switch (spec.kind) {
+    case 'constant':
+      return 'constant speed';
+    case 'sine':
+      return 'sine ease in / ease out';
+    case 'sine-cruise':
+      return `sine ease in until frame ${f(spec.t1)}, constant speed, sine ease out from frame ${f(spec.t2)}`;
+    case 'parabolic':
+      return `constant acceleration until frame ${f(spec.t1)}, constant speed, deceleration from frame ${f(spec.t2)}`;
+    case 'keys':
+      return `${spec.keys.length} keys${spec.monotone ? ', kept monotone' : ''}`;
+    case 'css':
+      return `CSS ${formatCssEasing(spec)}`;
+  }
 }

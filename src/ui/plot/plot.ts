@@ -131,6 +131,9 @@ export interface Plot {
   setSummary(summary: string | null): void;
   /** Draw now instead of on the next animation frame. */
   render(): void;
+  /** What the plot shows now (for summaries, tests and exports). */
+  readonly series: readonly PlotSeries[];
+  readonly handles: readonly PlotHandle[];
   /** The ranges of the last drawing. */
   readonly range: { readonly x: AxisRange; readonly y: AxisRange };
   /** Data → CSS pixels relative to the canvas' top-left corner (as of the last drawing). */
@@ -168,6 +171,15 @@ function ensureStyle(): void {
 }
 
 let plotCount = 0;
+const plotsByElement = new WeakMap<Element, Plot>();
+
+/**
+ * The plot whose `<figure>` or canvas this is, e.g. for a test that drags a handle at its data
+ * position (`plotOf(figure).dataToPixel(x, y)`), or undefined.
+ */
+export function plotOf(node: Element): Plot | undefined {
+  return plotsByElement.get(node);
+}
 
 const axisTitle = (axis: AxisSpec): string =>
   axis.unit ? `${axis.label} (${axis.unit})` : axis.label;
@@ -667,6 +679,12 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
       if (pending !== 0) cancelAnimationFrame(pending);
       draw();
     },
+    get series() {
+      return series;
+    },
+    get handles() {
+      return handles;
+    },
     get range() {
       return { x: xRange, y: yRange };
     },
@@ -685,6 +703,8 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
       figure.remove();
     },
   };
+  plotsByElement.set(figure, plot);
+  plotsByElement.set(canvas, plot);
   plot.render();
   return plot;
 }
