@@ -1,0 +1,159 @@
+/**
+ * The lecture's first picture, live on the user's curves: beads at equal steps of the parameter
+ * (Δu) and beads at equal steps of arc length (Δs), in two colours. Equal Δu bunch up where the
+ * curve is slow; equal Δs are evenly spaced. Each set is one InstancedMesh (one draw call) however
+ * many beads there are; the positions are recomputed only when a curve or the bead settings
+ * change, the size follows the camera so beads stay visible at any zoom.
+ */
+import {
+  DynamicDrawUsage,
+  Group,
+  InstancedMesh,
+  Matrix4,
+  MeshLambertMaterial,
+  Quaternion,
+  SphereGeometry,
+  Vector3,
+  type PerspectiveCamera,
+} from 'three';
+import type { Vec3 } from '../core/vector';
+import type { Scene } from '../sim/scene';
+import { beadsOfCurve } from '../sim/evaluate';
+import type { LayerContext } from './layer';
+import type { CameraAwareLayer } from './viewport';
+import { screenUnit } from './screen-scale';
+
+/** Equal Δu beads: warm orange. Equal Δs beads: blue. Chosen to stay apart for colour-blind eyes. */
+export const EQUAL_U_COLOR = '#e8771a';
+export const EQUAL_S_COLOR = '#1f77d0';
+
+export type BeadSet = 'equalU' | 'equalS';
+
+export interface BeadLayer extends CameraAwareLayer {
+  /** The bead centres as drawn, per set (copies; for tests and the benchmark). */
+  positions(set: BeadSet): Vec3[];
+  /** The InstancedMesh of a set (one draw call). */
+  mesh(set: BeadSet): InstancedMesh;
+}
+
+const matrix = new Matrix4();
+const position = new Vector3();
+const scale = new Vector3();
+const identity = new Quaternion();
+
+class BeadSetMesh {
+  mesh: InstancedMesh;
+  centres = new Float32Array(0);
+  count = 0;
+  readonly #parent: Group;
+  readonly #geometry: SphereGeometry;
+  readonly #material: MeshLambertMaterial;
+  readonly #name: string;
+
+  constructor(parent: Group, geometry: SphereGeometry, color: string, name: string) {
+    this.#parent = parent;
+    this.#geometry = geometry;
+    this.#material = new MeshLambertMaterial({ color });
+    this.#name = name;
+    this.mesh = this.#create(64);
+  }
+
+  #create(capacity: number): InstancedMesh {
+    const mesh = new InstancedMesh(this.#geometry, this.#material, capacity);
+    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
+    mesh.name = this.#name;
+    mesh.count = 0;
+    // Instances span the whole curve; the mesh's own bounds would be the unit sphere.
+    mesh.frustumCulled = false;
+    this.#parent.add(mesh);
+    return mesh;
+  }
+
+  setCentres(points: readonly Vec3[]): void {
+    if (points.length > this.mesh.instanceMatrix.count) {
+      this.#parent.remove(this.mesh);
+      this.mesh.dispose();
+      this.mesh = this.#create(Math.max(points.length, this.mesh.instanceMatrix.count * 2));
+    }
+    if (this.centres.length < points.length * 3) this.centres = new Float32Array(points.length * 3);
+    points.forEach((p, i) => this.centres.set(p, i * 3));
+    this.count = points.length;
+  }
+
+  /** Writes the instance matrices for beads of world radius `radius`. */
+  place(radius: number): void {
+    const c = this.centres;
+    scale.set(radius, radius, radius);
+    for (let i = 0; i < this.count; i += 1) {
+      position.set(c[i * 3]!, c[i * 3 + 1]!, c[i * 3 + 2]!);
+      this.mesh.setMatrixAt(i, matrix.compose(position, identity, scale));
+    }
+    this.mesh.count = this.count;
+    this.mesh.instanceMatrix.needsUpdate = true;
+  }
+
+  positions(): Vec3[] {
+    const out: Vec3[] = [];
+    for (let i = 0; i < this.count; i += 1) {
+      out.push([this.centres[i * 3]!, this.centres[i * 3 + 1]!, this.centres[i * 3 + 2]!]);
+    }
+    return out;
+  }
+
+  dispose(): void {
+    this.mesh.dispose();
+    this.#material.dispose();
+  }
+}
+
+export function createBeadLayer(): BeadLayer {
+  const object = new Group();
+  object.name = 'beads';
+  const geometry = new SphereGeometry(1, 12, 8);
+  const sets: Record<BeadSet, BeadSetMesh> = {
+    equalU: new BeadSetMesh(object, geometry, EQUAL_U_COLOR, 'beads at equal Δu'),
+    equalS: new BeadSetMesh(object, geometry, EQUAL_S_COLOR, 'beads at equal Δs'),
+  };
+  let scene: Scene | null = null;
+  let dirty = true;
+  let lastUnit = -1;
+
+  return {
+    object,
+    update(next: Scene, _frame: number, _context: LayerContext) {
+      if (scene !== null && next.curves === scene.curves && next.view.beads === scene.view.beads) {
+        scene = next;
+        return;
+      }
+      scene = next;
+      const { count, equalU, equalS } = next.view.beads;
+      const uPoints: Vec3[] = [];
+      const sPoints: Vec3[] = [];
+      for (const curve of next.curves) {
+        if (curve.points.length < 2 || count === 0) continue;
+        const beads = beadsOfCurve(curve, count);
+        if (equalU) uPoints.push(...beads.equalU);
+        if (equalS) sPoints.push(...beads.equalS);
+      }
+      sets.equalU.setCentres(uPoints);
+      sets.equalS.setCentres(sPoints);
+      dirty = true;
+    },
+    beforeRender(camera: PerspectiveCamera, target: Vector3) {
+      const unit = screenUnit(camera, target);
+      if (!dirty && unit === lastUnit) return;
+      dirty = false;
+      lastUnit = unit;
+      // Equal-Δs beads a little larger, so where both sets coincide (the ends) both show.
+      sets.equalU.place(unit * 0.55);
+      sets.equalS.place(unit * 0.7);
+    },
+    positions: (set) => sets[set].positions(),
+    mesh: (set) => sets[set].mesh,
+    dispose() {
+      sets.equalU.dispose();
+      sets.equalS.dispose();
+      geometry.dispose();
+    },
+  };
+}

@@ -1,0 +1,164 @@
+/**
+ * The 3D view: a three.js renderer filling its container, a Y-up perspective camera with orbit
+ * controls, the grid and axes, and the layers that draw the scene. It renders on demand: a scene
+ * change, a frame change, a camera move or a resize marks it dirty, and `renderIfNeeded` (called
+ * once per animation frame by the app) draws at most once.
+ */
+import {
+  AxesHelper,
+  Color,
+  GridHelper,
+  PerspectiveCamera,
+  Scene as ThreeScene,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { Vec3 } from '../core/vector';
+import type { Scene } from '../sim/scene';
+import type { LayerContext, SceneLayer } from './layer';
+import { fromVector3, toVector3 } from './three-adapter';
+
+/** A layer that also wants to know the camera just before each render (screen-sized handles). */
+export interface CameraAwareLayer extends SceneLayer {
+  beforeRender(camera: PerspectiveCamera, target: Vector3): void;
+}
+
+const isCameraAware = (layer: SceneLayer): layer is CameraAwareLayer =>
+  typeof (layer as Partial<CameraAwareLayer>).beforeRender === 'function';
+
+export interface CameraView {
+  readonly position: Vec3;
+  readonly target: Vec3;
+}
+
+export const BACKGROUND_COLOR = 0xf4f5f7;
+
+export class Viewport {
+  readonly renderer: WebGLRenderer;
+  readonly camera: PerspectiveCamera;
+  readonly controls: OrbitControls;
+  readonly root = new ThreeScene();
+  readonly grid = new GridHelper(20, 20, 0x9aa3ad, 0xd5d9de);
+  readonly axes = new AxesHelper(1.5);
+  /** How many times the view has been drawn; tests and the benchmark read it. */
+  frames = 0;
+
+  readonly #container: HTMLElement;
+  readonly #layers: SceneLayer[] = [];
+  readonly #resizeObserver: ResizeObserver;
+  readonly #renderListeners = new Set<() => void>();
+  #dirty = true;
+
+  constructor(container: HTMLElement, options: { antialias?: boolean } = {}) {
+    this.#container = container;
+    this.renderer = new WebGLRenderer({ antialias: options.antialias ?? true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.domElement.classList.add('viewport__canvas');
+    this.renderer.domElement.setAttribute('aria-label', '3D view of the scene');
+    this.renderer.domElement.setAttribute('role', 'img');
+    container.append(this.renderer.domElement);
+
+    this.root.background = new Color(BACKGROUND_COLOR);
+    this.camera = new PerspectiveCamera(45, 1, 0.01, 500);
+    this.camera.position.set(4, 4, 6);
+    this.root.add(this.grid, this.axes);
+    // The grid sits a hair below y = 0 so curves drawn in the XZ plane are not z-fighting it.
+    this.grid.position.y = -0.001;
+
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.requestRender());
+
+    this.#resizeObserver = new ResizeObserver(() => this.resize());
+    this.#resizeObserver.observe(container);
+    this.resize();
+  }
+
+  get canvas(): HTMLCanvasElement {
+    return this.renderer.domElement;
+  }
+
+  addLayer(layer: SceneLayer): void {
+    this.#layers.push(layer);
+    this.root.add(layer.object);
+    this.requestRender();
+  }
+
+  /** Brings every layer up to date with the scene value and the current frame. */
+  update(scene: Scene, frame: number, context: LayerContext): void {
+    this.grid.visible = scene.view.grid;
+    this.axes.visible = scene.view.axes;
+    for (const layer of this.#layers) layer.update(scene, frame, context);
+    this.requestRender();
+  }
+
+  requestRender(): void {
+    this.#dirty = true;
+  }
+
+  /** Draws if anything changed since the last draw; returns whether it drew. */
+  renderIfNeeded(): boolean {
+    if (!this.#dirty) return false;
+    this.render();
+    return true;
+  }
+
+  render(): void {
+    this.#dirty = false;
+    for (const layer of this.#layers) {
+      if (isCameraAware(layer)) layer.beforeRender(this.camera, this.controls.target);
+    }
+    this.renderer.render(this.root, this.camera);
+    this.frames += 1;
+    for (const listener of this.#renderListeners) listener();
+  }
+
+  onRender(listener: () => void): () => void {
+    this.#renderListeners.add(listener);
+    return () => this.#renderListeners.delete(listener);
+  }
+
+  resize(): void {
+    const width = Math.max(1, this.#container.clientWidth);
+    const height = Math.max(1, this.#container.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  setCameraView(view: CameraView): void {
+    toVector3(view.position, this.camera.position);
+    toVector3(view.target, this.controls.target);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  cameraView(): CameraView {
+    return {
+      position: fromVector3(this.camera.position),
+      target: fromVector3(this.controls.target),
+    };
+  }
+
+  /** Normalized device coordinates of a pointer position, written into `out`. */
+  pointerToNdc(clientX: number, clientY: number, out: Vector2): Vector2 {
+    const rect = this.canvas.getBoundingClientRect();
+    return out.set(
+      ((clientX - rect.left) / rect.width) * 2 - 1,
+      -((clientY - rect.top) / rect.height) * 2 + 1,
+    );
+  }
+
+  dispose(): void {
+    this.#resizeObserver.disconnect();
+    this.controls.dispose();
+    for (const layer of this.#layers) layer.dispose();
+    this.grid.dispose();
+    this.axes.dispose();
+    this.renderer.dispose();
+    this.canvas.remove();
+  }
+}

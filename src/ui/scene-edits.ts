@@ -1,0 +1,215 @@
+/**
+ * The editor's changes to a scene, as pure functions Scene → Scene. Each returns a new value
+ * (sharing what did not change), so the store can keep it as one undo step and the views can
+ * tell by identity what changed. An edit that does not apply (no such curve, index out of range)
+ * returns the scene unchanged, which the store ignores.
+ */
+import type { Vec3 } from '../core/vector';
+import type {
+  BezierMode,
+  CatmullRomParametrization,
+  CurveSpec,
+  CurveType,
+  Scene,
+  WorkPlane,
+} from '../sim/scene';
+
+/** The curve families as the toolbar offers them: a type plus the option that picks a variant. */
+export type CurveVariant =
+  | 'polyline'
+  | 'bezier-single'
+  | 'bezier-piecewise-cubic'
+  | 'hermite'
+  | 'catmull-rom-uniform'
+  | 'catmull-rom-centripetal'
+  | 'catmull-rom-chordal'
+  | 'bspline';
+
+export const CURVE_VARIANTS: readonly { readonly value: CurveVariant; readonly label: string }[] = [
+  { value: 'bezier-single', label: 'Bézier (one curve)' },
+  { value: 'bezier-piecewise-cubic', label: 'Bézier (piecewise cubic)' },
+  { value: 'hermite', label: 'Hermite' },
+  { value: 'catmull-rom-uniform', label: 'Catmull-Rom, uniform' },
+  { value: 'catmull-rom-centripetal', label: 'Catmull-Rom, centripetal' },
+  { value: 'catmull-rom-chordal', label: 'Catmull-Rom, chordal' },
+  { value: 'bspline', label: 'B-spline' },
+  { value: 'polyline', label: 'Polyline' },
+];
+
+export function variantOf(spec: CurveSpec): CurveVariant {
+  switch (spec.type) {
+    case 'bezier':
+      return spec.bezier.mode === 'single' ? 'bezier-single' : 'bezier-piecewise-cubic';
+    case 'catmull-rom':
+      return `catmull-rom-${spec.catmullRom.parametrization}`;
+    default:
+      return spec.type;
+  }
+}
+
+export function withVariant(spec: CurveSpec, variant: CurveVariant): CurveSpec {
+  if (variantOf(spec) === variant) return spec;
+  if (variant === 'bezier-single' || variant === 'bezier-piecewise-cubic') {
+    const mode: BezierMode = variant === 'bezier-single' ? 'single' : 'piecewise-cubic';
+    return { ...spec, type: 'bezier', bezier: { mode } };
+  }
+  if (variant.startsWith('catmull-rom-')) {
+    const parametrization = variant.slice('catmull-rom-'.length) as CatmullRomParametrization;
+    return { ...spec, type: 'catmull-rom', catmullRom: { ...spec.catmullRom, parametrization } };
+  }
+  return { ...spec, type: variant as CurveType };
+}
+
+export function updateCurve(
+  scene: Scene,
+  curveId: string,
+  change: (curve: CurveSpec) => CurveSpec,
+): Scene {
+  const index = scene.curves.findIndex((c) => c.id === curveId);
+  if (index < 0) return scene;
+  const current = scene.curves[index]!;
+  const next = change(current);
+  if (next === current) return scene;
+  const curves = scene.curves.slice();
+  curves[index] = next;
+  return { ...scene, curves };
+}
+
+/**
+ * A Hermite curve with explicit tangents keeps one tangent per point: a new point gets the chord
+ * direction of its neighbours (Catmull-Rom's choice), so inserting does not kink the curve.
+ */
+function tangentsWithInserted(spec: CurveSpec, index: number, points: readonly Vec3[]): Vec3[] {
+  const tangents = spec.tangents.slice();
+  if (spec.tangents.length !== spec.points.length) return tangents;
+  const before = points[Math.max(0, index - 1)]!;
+  const after = points[Math.min(points.length - 1, index + 1)]!;
+  tangents.splice(index, 0, [
+    (after[0] - before[0]) / 2,
+    (after[1] - before[1]) / 2,
+    (after[2] - before[2]) / 2,
+  ]);
+  return tangents;
+}
+
+/** Inserts `point` so that it becomes point number `index` of the curve. */
+export function insertPoint(scene: Scene, curveId: string, index: number, point: Vec3): Scene {
+  return updateCurve(scene, curveId, (curve) => {
+    if (index < 0 || index > curve.points.length) return curve;
+    const points = curve.points.slice();
+    points.splice(index, 0, point);
+    return { ...curve, points, tangents: tangentsWithInserted(curve, index, points) };
+  });
+}
+
+export const appendPoint = (scene: Scene, curveId: string, point: Vec3): Scene => {
+  const curve = scene.curves.find((c) => c.id === curveId);
+  return curve ? insertPoint(scene, curveId, curve.points.length, point) : scene;
+};
+
+/**
+ * Inserts a point between point `index` and the next one, at their midpoint (after the last
+ * point of a closed curve, between it and the first; after the last point of an open curve, a
+ * step beyond it in the direction of the last edge).
+ */
+export function insertAfter(scene: Scene, curveId: string, index: number): Scene {
+  const curve = scene.curves.find((c) => c.id === curveId);
+  if (!curve || index < 0 || index >= curve.points.length) return scene;
+  const a = curve.points[index]!;
+  const isLast = index === curve.points.length - 1;
+  let point: Vec3;
+  if (!isLast || curve.closed) {
+    const b = curve.points[(index + 1) % curve.points.length]!;
+    point = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
+  } else if (curve.points.length >= 2) {
+    const previous = curve.points[index - 1]!;
+    point = [
+      a[0] + (a[0] - previous[0]) / 2,
+      a[1] + (a[1] - previous[1]) / 2,
+      a[2] + (a[2] - previous[2]) / 2,
+    ];
+  } else {
+    point = [a[0] + 1, a[1], a[2]];
+  }
+  return insertPoint(scene, curveId, index + 1, point);
+}
+
+export function movePoint(scene: Scene, curveId: string, index: number, point: Vec3): Scene {
+  return updateCurve(scene, curveId, (curve) => {
+    const current = curve.points[index];
+    if (current === undefined) return curve;
+    if (current[0] === point[0] && current[1] === point[1] && current[2] === point[2]) return curve;
+    const points = curve.points.slice();
+    points[index] = point;
+    return { ...curve, points };
+  });
+}
+
+export function deletePoint(scene: Scene, curveId: string, index: number): Scene {
+  return updateCurve(scene, curveId, (curve) => {
+    if (index < 0 || index >= curve.points.length) return curve;
+    const points = curve.points.filter((_, i) => i !== index);
+    const tangents =
+      curve.tangents.length === curve.points.length
+        ? curve.tangents.filter((_, i) => i !== index)
+        : curve.tangents;
+    return { ...curve, points, tangents };
+  });
+}
+
+export const setCurveVariant = (scene: Scene, curveId: string, variant: CurveVariant): Scene =>
+  updateCurve(scene, curveId, (curve) => withVariant(curve, variant));
+
+export const setClosed = (scene: Scene, curveId: string, closed: boolean): Scene =>
+  updateCurve(scene, curveId, (curve) => (curve.closed === closed ? curve : { ...curve, closed }));
+
+export const setTension = (scene: Scene, curveId: string, tension: number): Scene =>
+  updateCurve(scene, curveId, (curve) =>
+    curve.catmullRom.tension === tension
+      ? curve
+      : { ...curve, catmullRom: { ...curve.catmullRom, tension } },
+  );
+
+export const setBsplineOrder = (scene: Scene, curveId: string, order: number): Scene =>
+  updateCurve(scene, curveId, (curve) =>
+    curve.bspline.order === order ? curve : { ...curve, bspline: { ...curve.bspline, order } },
+  );
+
+export const setBsplineClamped = (scene: Scene, curveId: string, clamped: boolean): Scene =>
+  updateCurve(scene, curveId, (curve) =>
+    curve.bspline.clamped === clamped
+      ? curve
+      : { ...curve, bspline: { ...curve.bspline, clamped } },
+  );
+
+export const setWorkPlane = (scene: Scene, workPlane: WorkPlane): Scene =>
+  scene.view.workPlane === workPlane ? scene : { ...scene, view: { ...scene.view, workPlane } };
+
+export const setTimeline = (scene: Scene, change: Partial<Scene['timeline']>): Scene => {
+  const timeline = { ...scene.timeline, ...change };
+  const same = (Object.keys(change) as (keyof Scene['timeline'])[]).every(
+    (key) => scene.timeline[key] === timeline[key],
+  );
+  return same ? scene : { ...scene, timeline };
+};
+
+export const setView = (scene: Scene, change: Partial<Scene['view']>): Scene => {
+  const same = (Object.keys(change) as (keyof Scene['view'])[]).every(
+    (key) => scene.view[key] === change[key],
+  );
+  return same ? scene : { ...scene, view: { ...scene.view, ...change } };
+};
+
+export const setBeads = (scene: Scene, change: Partial<Scene['view']['beads']>): Scene => {
+  const beads = { ...scene.view.beads, ...change };
+  const same = (Object.keys(change) as (keyof Scene['view']['beads'])[]).every(
+    (key) => scene.view.beads[key] === beads[key],
+  );
+  return same ? scene : { ...scene, view: { ...scene.view, beads } };
+};
+
+export const setText = (scene: Scene, change: { title?: string; notes?: string }): Scene => {
+  const title = change.title ?? scene.title;
+  const notes = change.notes ?? scene.notes;
+  return title === scene.title && notes === scene.notes ? scene : { ...scene, title, notes };
+};
