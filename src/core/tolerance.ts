@@ -61,18 +61,10 @@ export const EULER_GIMBAL_LOCK_SINE = 0.9999999;
 export const OPPOSITE_UNIT_VECTORS = 1e-12;
 
 /**
- * Default u(s) error of the arc-length parametrization's interpolant per cell. 1e-11 leaves a
- * factor 10 of margin under the 1e-10 target for the spots between the midpoint samples.
+ * Default u(s) error of the arc-length parametrization. 1e-11 leaves a factor 10 of margin under
+ * the 1e-10 the benchmark demands, for the places between the points where the error is estimated.
  */
 export const PARAMETRIZATION_TOLERANCE = 1e-11;
-
-/**
- * A parametrization cell whose quadrature converged but whose u(s) interpolant did not is given
- * up on (solved per query instead) once it is shorter than this fraction of the curve's length.
- * Near a cusp u(s) behaves like a square root and no polynomial fits it; 1/256 keeps such
- * fallback cells to well under 1 % of the queries while the build stays a few levels deep.
- */
-export const CELL_FALLBACK_FRACTION = 1 / 256;
 
 /**
  * Catmull-Rom knot spacings |Pᵢ₊₁ − Pᵢ|^α below this are treated as repeated points (three.js
