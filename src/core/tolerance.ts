@@ -72,3 +72,17 @@ export const PARAMETRIZATION_TOLERANCE = 1e-11;
  * not relative: for centripetal spacing it means points closer than 1e-8 scene units.
  */
 export const CATMULL_ROM_REPEATED_POINT = 1e-4;
+
+/**
+ * A Cholesky pivot of the normal equations NᵀN below this fraction of the largest diagonal entry
+ * counts as a breakdown: NᵀN is then singular to working precision (κ(NᵀN) ≳ 1/(n·ε) needs a
+ * pivot near n·ε relative). 64·ε ≈ 1.4e-14 covers fits of up to 64 control points.
+ */
+export const CHOLESKY_PIVOT_RELATIVE = 64 * Number.EPSILON;
+
+/**
+ * Largest 2-norm condition number κ(N) of a least-squares matrix that the QR solver accepts:
+ * beyond ~1/(m·ε) the computed coefficients carry no correct digit. 1e13 leaves ≥ 2 digits for
+ * the few hundred samples a fit has.
+ */
+export const LEAST_SQUARES_MAX_CONDITION = 1e13;
