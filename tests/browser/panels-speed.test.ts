@@ -144,7 +144,7 @@ describe('the ease-curve editor', () => {
 
   it('sets the lecture example: accelerate to 20, cruise to 35, stop at 60 on a 60-frame timeline', () => {
     const h = harness({ kind: 'constant' }, 120);
-    clickPreset(h.root, 'lecture');
+    clickPreset(h.root, 'lecture-example');
     expect(speedOf(h)).toEqual({ kind: 'parabolic', t1: 20 / 60, t2: 35 / 60 });
     expect(h.store.scene.timeline.frames).toBe(60);
     expect(h.notes.join(' ')).toContain('60 frames');
@@ -227,7 +227,7 @@ describe('the ease-curve editor', () => {
 
   it('imports and exports CSS cubic-bezier text and rejects an x outside [0, 1]', async () => {
     const h = harness();
-    clickPreset(h.root, 'css');
+    clickPreset(h.root, 'css-ease');
     await nextFrame();
     const input = h.root.querySelector<HTMLInputElement>('input[data-field="css"]')!;
     expect(input.value).toBe('cubic-bezier(0.25, 0.1, 0.25, 1)');
@@ -237,7 +237,7 @@ describe('the ease-curve editor', () => {
     input.value = 'cubic-bezier(1.2, 0, 0.5, 1)';
     input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter' }));
     expect(h.root.querySelector('.ml-error')!.textContent).toContain(
-      'x1 and x2 must lie between 0 and 1',
+      'x1 and x2 must lie in [0, 1]',
     );
     expect(speedOf(h)).toEqual({ kind: 'css', x1: 0.42, y1: 0, x2: 0.58, y2: 1 });
   });

@@ -9,6 +9,7 @@ import { findBackwardMotion, type BackwardInterval } from '../../core/speed/back
 import type { DistanceTime } from '../../core/speed/distance-time';
 import { generalDistanceTime } from '../../core/speed/general-distance-time';
 import { monotoneKeys } from '../../core/speed/monotone-fix';
+import type { SpeedFunctionSpec } from '../../core/speed/speed-function';
 import type { Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
 import { speedFunction } from './speed-function';
 
@@ -166,4 +167,17 @@ export function backwardIntervals(spec: SpeedSpec): readonly BackwardInterval[] 
 export function makeMonotone(spec: KeysSpec): KeysSpec {
   const fixed = monotoneKeys(spec.keys);
   return { kind: 'keys', monotone: true, keys: fixed.map((k) => ({ t: k.t, s: k.s, v: k.v })) };
+}
+
+/**
+ * A core speed description (presets) as the scene stores it: keys carry t, s and v (null for an
+ * automatic tangent); the scene has no per-key acceleration, so a given aᵢ is dropped.
+ */
+export function sceneSpeedSpec(spec: SpeedFunctionSpec): SpeedSpec {
+  if (spec.kind !== 'keys') return spec;
+  return {
+    kind: 'keys',
+    monotone: spec.monotone,
+    keys: spec.keys.map((k) => ({ t: k.t, s: k.s, v: k.v ?? null })),
+  };
 }

@@ -17,8 +17,11 @@
  * Every change is a store commit: undoable, and part of the link.
  */
 import type { BackwardInterval } from '../../core/speed/backward-motion';
+import { formatCssEasing, parseCssEasing } from '../../core/speed/css-text';
 import type { DistanceTime } from '../../core/speed/distance-time';
+import { SPEED_PRESETS, type SpeedPreset } from '../../core/speed/presets';
 import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
+import { SCENE_LIMITS } from '../../sim/schema';
 import type { SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
 import {
@@ -33,7 +36,6 @@ import {
 } from '../plot/dom';
 import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
-import { formatCssEasing, parseCssEasing } from './speed-css';
 import { speedFunction } from './speed-function';
 import {
   addKey,
@@ -44,6 +46,7 @@ import {
   moveKey,
   pinSpeedKey,
   resolvedVelocities,
+  sceneSpeedSpec,
   setKeyVelocity,
   snapToFrame,
   withSpeed,
@@ -114,29 +117,22 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
   presetRow.setAttribute('role', 'group');
   presetRow.setAttribute('aria-label', 'Distance–time function');
   const presetButtons = new Map<string, HTMLButtonElement>();
-  const presets: readonly [id: string, label: string, title: string][] = [
-    ['constant', 'Constant', 'Constant speed: s = t'],
-    ['sine', 'Sine', 'Sine ease in / ease out: s = ½(sin(πt − π/2) + 1)'],
-    [
-      'sine-cruise',
-      'Sine + cruise',
-      'Sine ease in until t₁, constant speed, sine ease out after t₂',
-    ],
-    [
-      'parabolic',
-      'Constant acceleration',
-      'Accelerate until t₁, constant speed, decelerate after t₂',
-    ],
-    ['lecture', 'Lecture 20/35/60', 'Accelerate until frame 20, cruise until 35, stop at frame 60'],
-    ['css', 'CSS cubic-bezier', 'A CSS easing: cubic-bezier(x1, y1, x2, y2)'],
-    ['keys', 'Keys', 'Free keys ⟨t, s, v⟩ through a piecewise Hermite curve'],
-  ];
-  for (const [id, label, title] of presets) {
-    const node = button(label, () => applyPreset(id), title);
-    node.dataset.preset = id;
-    presetButtons.set(id, node);
+  for (const preset of SPEED_PRESETS) {
+    const node = button(preset.name, () => applyPreset(preset), preset.description);
+    node.dataset.preset = preset.id;
+    presetButtons.set(preset.id, node);
     presetRow.append(node);
   }
+  const asKeysButton = button(
+    'Edit as keys',
+    () => {
+      const spec = currentSpec();
+      if (spec && spec.kind !== 'keys') commit(asKeys(spec));
+    },
+    'Turn the current function into keys ⟨t, s, v⟩ you can drag',
+  );
+  asKeysButton.dataset.preset = 'as-keys';
+  presetRow.append(asKeysButton);
 
   // Split times (sine-cruise, parabolic).
   const splitRow = element('div', '', 'ml-row');
@@ -155,13 +151,20 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
   const cssError = element('p', '', 'ml-error');
   cssError.setAttribute('role', 'alert');
   const importCss = () => {
-    const parsed = parseCssEasing(cssText.value);
+    const parsed = parseCssEasing(cssText.value.trim().replace(/;$/, ''));
     if (!parsed.ok) {
       cssError.textContent = parsed.message;
       return;
     }
+    if (
+      Math.abs(parsed.points.y1) > SCENE_LIMITS.cssBezierY ||
+      Math.abs(parsed.points.y2) > SCENE_LIMITS.cssBezierY
+    ) {
+      cssError.textContent = `y1 and y2 must lie in [−${SCENE_LIMITS.cssBezierY}, ${SCENE_LIMITS.cssBezierY}]`;
+      return;
+    }
     cssError.textContent = '';
-    commit(parsed.spec);
+    commit({ kind: 'css', ...parsed.points });
   };
   cssText.addEventListener('keydown', (event) => {
     if (event.key === 'Enter') importCss();
@@ -339,53 +342,39 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     store.update((scene) => withSpeed(scene, object.id, spec), coalesce ? { coalesce } : {});
   }
 
-  function applyPreset(id: string): void {
-    const spec = currentSpec();
-    if (!spec) return;
-    const split =
-      spec.kind === 'sine-cruise' || spec.kind === 'parabolic'
-        ? { t1: spec.t1, t2: spec.t2 }
-        : { t1: 0.25, t2: 0.75 };
-    selectedKey = null;
-    switch (id) {
-      case 'constant':
-        return commit({ kind: 'constant' });
-      case 'sine':
-        return commit({ kind: 'sine' });
-      case 'sine-cruise':
-        return commit({ kind: 'sine-cruise', ...split });
-      case 'parabolic':
-        return commit({ kind: 'parabolic', ...split });
-      case 'css':
-        return commit(
-          spec.kind === 'css' ? spec : { kind: 'css', x1: 0.25, y1: 0.1, x2: 0.25, y2: 1 },
-        );
-      case 'keys':
-        return commit(asKeys(spec));
-      case 'lecture': {
-        // The example's frames only mean something on a 60-frame timeline: set it in the same step.
-        const object = editedObject(store.scene, context);
-        if (!object) return;
-        const changesTimeline = frames() !== 60;
-        store.update((scene) =>
-          withSpeed(
-            {
-              ...scene,
-              timeline: {
-                ...scene.timeline,
-                frames: 60,
-                frame: Math.min(scene.timeline.frame, 60),
-              },
-            },
-            object.id,
-            { kind: 'parabolic', t1: 20 / 60, t2: 35 / 60 },
-          ),
-        );
-        if (changesTimeline)
-          context.notify('The timeline is now 60 frames long, as in the lecture');
-        return;
-      }
+  function applyPreset(preset: SpeedPreset): void {
+    const object = editedObject(store.scene, context);
+    if (!object) return;
+    const current = object.speed;
+    let spec: SpeedSpec = sceneSpeedSpec(preset.spec);
+    // Switching between the two split-time eases keeps the user's t₁ and t₂.
+    if (
+      preset.frames === null &&
+      (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') &&
+      (current.kind === 'sine-cruise' || current.kind === 'parabolic')
+    ) {
+      spec = { kind: spec.kind, t1: current.t1, t2: current.t2 };
     }
+    selectedKey = null;
+    const frames = preset.frames;
+    if (frames === null || frames === store.scene.timeline.frames) {
+      commit(spec);
+      return;
+    }
+    // The preset speaks of frames (the lecture's 20, 35, 60): set the timeline in the same step.
+    store.update((scene) =>
+      withSpeed(
+        {
+          ...scene,
+          timeline: { ...scene.timeline, frames, frame: Math.min(scene.timeline.frame, frames) },
+        },
+        object.id,
+        spec,
+      ),
+    );
+    context.notify(
+      `The timeline is now ${frames} frames long, as the preset “${preset.name}” needs`,
+    );
   }
 
   function setSplit(which: 't1' | 't2', frame: number): void {
@@ -522,16 +511,17 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     const F = scene.timeline.frames;
     const spec = object.speed;
     heading.textContent = `${object.name}: ${describe(spec, F)}`;
-    for (const [id, node] of presetButtons) {
-      const lecture =
-        spec.kind === 'parabolic' &&
-        F === 60 &&
-        Math.abs(spec.t1 - 20 / 60) < 1e-12 &&
-        Math.abs(spec.t2 - 35 / 60) < 1e-12;
+    const matching = SPEED_PRESETS.filter(
+      (p) => sameSpec(sceneSpeedSpec(p.spec), spec) && (p.frames === null || p.frames === F),
+    );
+    for (const preset of SPEED_PRESETS) {
       const pressed =
-        id === 'lecture' ? lecture : id === spec.kind && !(lecture && id === 'parabolic');
-      node.setAttribute('aria-pressed', String(pressed));
+        matching.length > 0
+          ? matching.includes(preset)
+          : preset.spec.kind === spec.kind && spec.kind !== 'css';
+      presetButtons.get(preset.id)!.setAttribute('aria-pressed', String(pressed));
     }
+    asKeysButton.disabled = spec.kind === 'keys';
     splitRow.hidden = !(spec.kind === 'sine-cruise' || spec.kind === 'parabolic');
     if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
       t1Input.max = t2Input.max = String(F);
@@ -539,8 +529,9 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
       setInputValue(t2Input, formatValue(spec.t2 * F, 6).replace('−', '-'));
     }
     cssRow.hidden = spec.kind !== 'css';
-    if (spec.kind === 'css') setInputValue(cssText, formatCssEasing(spec));
-    else cssError.textContent = '';
+    if (spec.kind === 'css') {
+      setInputValue(cssText, formatCssEasing(spec, { decimals: 4, preferKeyword: false }));
+    } else cssError.textContent = '';
     monotoneBox.checked = spec.kind === 'keys' && spec.monotone;
     monotoneBox.disabled = spec.kind !== 'keys';
     trailBox.checked = object.trail;
@@ -759,6 +750,23 @@ function describe(spec: SpeedSpec, frames: number): string {
     case 'keys':
       return `${spec.keys.length} keys${spec.monotone ? ', kept monotone' : ''}`;
     case 'css':
-      return `CSS ${formatCssEasing(spec)}`;
+      return `CSS ${formatCssEasing(spec, { decimals: 4 })}`;
   }
+}
+
+/** Two specs describe the same function (same kind and numbers). */
+function sameSpec(a: SpeedSpec, b: SpeedSpec): boolean {
+  const close = (x: number, y: number) => Math.abs(x - y) < 1e-12;
+  if (a.kind !== b.kind) return false;
+  if (
+    (a.kind === 'sine-cruise' || a.kind === 'parabolic') &&
+    (b.kind === 'sine-cruise' || b.kind === 'parabolic')
+  ) {
+    return close(a.t1, b.t1) && close(a.t2, b.t2);
+  }
+  if (a.kind === 'css' && b.kind === 'css') {
+    return close(a.x1, b.x1) && close(a.y1, b.y1) && close(a.x2, b.x2) && close(a.y2, b.y2);
+  }
+  if (a.kind === 'keys' && b.kind === 'keys') return JSON.stringify(a) === JSON.stringify(b);
+  return true;
 }
