@@ -43,7 +43,8 @@ const identity = new Quaternion();
 
 class BeadSetMesh {
   mesh: InstancedMesh;
-  centres = new Float32Array(0);
+  /** Float64, so tests can check the spacing to the parametrization's own bound. */
+  centres = new Float64Array(0);
   count = 0;
   readonly #parent: Group;
   readonly #geometry: SphereGeometry;
@@ -75,7 +76,7 @@ class BeadSetMesh {
       this.mesh.dispose();
       this.mesh = this.#create(Math.max(points.length, this.mesh.instanceMatrix.count * 2));
     }
-    if (this.centres.length < points.length * 3) this.centres = new Float32Array(points.length * 3);
+    if (this.centres.length < points.length * 3) this.centres = new Float64Array(points.length * 3);
     points.forEach((p, i) => this.centres.set(p, i * 3));
     this.count = points.length;
   }

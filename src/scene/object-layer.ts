@@ -34,8 +34,8 @@ const rotation = new Quaternion();
 const scale = new Vector3();
 const color = new Color();
 
-/** Moving objects are about five screen units long, large enough to read their orientation. */
-const OBJECT_SIZE = 5;
+/** Moving objects are about eight screen units long, large enough to read their orientation. */
+const OBJECT_SIZE = 8;
 
 export function createObjectLayer(): ObjectLayer {
   const object = new Group();

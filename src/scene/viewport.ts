@@ -7,7 +7,9 @@
 import {
   AxesHelper,
   Color,
+  DirectionalLight,
   GridHelper,
+  HemisphereLight,
   PerspectiveCamera,
   Scene as ThreeScene,
   Vector2,
@@ -63,7 +65,10 @@ export class Viewport {
     this.root.background = new Color(BACKGROUND_COLOR);
     this.camera = new PerspectiveCamera(45, 1, 0.01, 500);
     this.camera.position.set(4, 4, 6);
-    this.root.add(this.grid, this.axes);
+    // Soft sky/ground light plus one key light from above: shapes read without harsh shadows.
+    const key = new DirectionalLight(0xffffff, 1.6);
+    key.position.set(3, 10, 6);
+    this.root.add(this.grid, this.axes, new HemisphereLight(0xffffff, 0x8090a0, 2.2), key);
     // The grid sits a hair below y = 0 so curves drawn in the XZ plane are not z-fighting it.
     this.grid.position.y = -0.001;
 

@@ -21,6 +21,7 @@ import {
 } from './scene-edits';
 
 export interface ToolbarActions {
+  newCurve(): void;
   undo(): void;
   redo(): void;
   insertPoint(): void;
@@ -116,6 +117,10 @@ export function mountToolbar(
     { className: 'button button--toggle' },
   );
   draw.dataset.test = 'draw';
+  const newCurve = button('New curve', 'Start a new curve and draw its points (N)', () =>
+    actions.newCurve(),
+  );
+  newCurve.dataset.test = 'new-curve';
   const insert = button('Insert', 'Insert a point after the selected one (I)', () =>
     actions.insertPoint(),
   );
@@ -152,6 +157,7 @@ export function mountToolbar(
       labelled('Plane', plane, 'toolbar-plane'),
       labelled('Through selected point', through, 'toolbar-through'),
       draw,
+      newCurve,
       insert,
       remove,
     ),

@@ -37,3 +37,86 @@ export async function openApp(
 export function uncaughtErrors(page: Page): string[] {
   return errorsByPage.get(page) ?? [];
 }
+
+/** What the e2e tests read from `window.__motionLab` (see src/app/app.ts). */
+export interface LabWindow {
+  __motionLab: import('../../src/app/app').MotionLabHandle;
+}
+
+/** The current scene of the app, as plain JSON. */
+export function sceneOf(page: Page): Promise<import('../../src/sim/scene').Scene> {
+  return page.evaluate(() =>
+    JSON.parse(JSON.stringify((window as unknown as LabWindow).__motionLab.store.scene)),
+  );
+}
+
+/** Pauses playback at `frame` and waits until the link and saved scene are written. */
+export async function pauseAt(page: Page, frame: number): Promise<void> {
+  await page.evaluate(async (f) => {
+    const lab = (window as unknown as LabWindow).__motionLab;
+    lab.playback.pause();
+    lab.playback.seek(f);
+    await new Promise((resolve) => setTimeout(resolve, 350));
+    await lab.settled();
+  }, frame);
+}
+
+export interface Pixels {
+  readonly width: number;
+  readonly height: number;
+  readonly data: Uint8Array;
+}
+
+/** The canvas as drawn now (RGBA, rows bottom-up). */
+export async function canvasPixels(page: Page): Promise<Pixels> {
+  const read = await page.evaluate(() => (window as unknown as LabWindow).__motionLab.readPixels());
+  return {
+    width: read.width,
+    height: read.height,
+    data: new Uint8Array(Buffer.from(read.data, 'base64')),
+  };
+}
+
+/** Fraction of pixels whose largest channel difference exceeds `threshold` (0–255). */
+export function differingPixels(a: Pixels, b: Pixels, threshold = 8): number {
+  if (a.width !== b.width || a.height !== b.height) return 1;
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i]! - b.data[i]!),
+      Math.abs(a.data[i + 1]! - b.data[i + 1]!),
+      Math.abs(a.data[i + 2]! - b.data[i + 2]!),
+    );
+    if (d > threshold) differing += 1;
+  }
+  return differing / (a.width * a.height);
+}
+
+/** Fraction of pixels that differ from the colour `rgb` by more than `threshold`. */
+export function nonBackgroundPixels(
+  p: Pixels,
+  rgb: readonly [number, number, number],
+  threshold = 8,
+): number {
+  let count = 0;
+  for (let i = 0; i < p.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(p.data[i]! - rgb[0]),
+      Math.abs(p.data[i + 1]! - rgb[1]),
+      Math.abs(p.data[i + 2]! - rgb[2]),
+    );
+    if (d > threshold) count += 1;
+  }
+  return count / (p.width * p.height);
+}
+
+/** Where a scene point is on the page (CSS pixels). */
+export function screenPosition(
+  page: Page,
+  point: readonly [number, number, number],
+): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    (p) => (window as unknown as LabWindow).__motionLab.screenPosition(p),
+    point as [number, number, number],
+  );
+}

@@ -1,0 +1,388 @@
+/**
+ * The application shell: it builds the store, the 3D view with its layers, the toolbar, the side
+ * panel with the lecture's panels, the timeline, the pointer editor, the keyboard shortcuts and
+ * the link sharing, and ties them to one animation-frame loop. Everything the user changes goes
+ * through the store; the view is a function of the scene and the current frame.
+ */
+import type { Vec3 } from '../core/vector';
+import { defaultScene } from '../sim/default-scene';
+import type { Scene } from '../sim/scene';
+import { SceneStore } from '../sim/store';
+import { createBeadLayer, EQUAL_S_COLOR, EQUAL_U_COLOR, type BeadSet } from '../scene/bead-layer';
+import { createCurveLayer } from '../scene/curve-layer';
+import type { LayerContext, SceneLayer } from '../scene/layer';
+import { createObjectLayer } from '../scene/object-layer';
+import { Viewport, type CameraView } from '../scene/viewport';
+import type { AppContext } from '../ui/context';
+import { element } from '../ui/dom';
+import { EditorState } from '../ui/editor-state';
+import { createNotices, type Notices } from '../ui/notices';
+import { mountArcLengthPanel } from '../ui/panels/arc-length-panel';
+import { mountFittingPanel } from '../ui/panels/fitting-panel';
+import { mountOrientationPanel } from '../ui/panels/orientation-panel';
+import { mountSpeedPanel } from '../ui/panels/speed-panel';
+import { mountPointInspector } from '../ui/point-inspector';
+import { mountSceneSettings } from '../ui/scene-settings';
+import { deletePoint, insertAfter, setTimeline, setView } from '../ui/scene-edits';
+import { mountSidePanel, type SidePanel } from '../ui/side-panel';
+import { mountTimelineBar } from '../ui/timeline-bar';
+import { mountToolbar } from '../ui/toolbar';
+import { addCurve, attachEditor } from './editor';
+import { attachKeyboard } from './keyboard';
+import { Playback } from './playback';
+import { startSharing, type Sharing } from './sharing';
+
+export interface AppOptions {
+  /** Where the app keeps the last good scene (localStorage in the browser). */
+  readonly storage?: Storage | null;
+  /** Start playing when the scene opens (default: yes, unless the user prefers reduced motion). */
+  readonly autoplay?: boolean;
+}
+
+/** What tests and the benchmark read from the running app (`window.__motionLab`). */
+export interface MotionLabHandle {
+  /** Rendered frame count. */
+  readonly frames: number;
+  readonly store: SceneStore;
+  readonly playback: Playback;
+  readonly editor: EditorState;
+  readonly viewport: Viewport;
+  readonly notices: Notices;
+  readonly sharing: Sharing;
+  /** Bead centres as drawn. */
+  beads(set: BeadSet): Vec3[];
+  /** Total JavaScript milliseconds spent in animation-frame callbacks, and their count. */
+  readonly stats: { readonly ticks: number; readonly jsMilliseconds: number };
+  /** Where a scene point appears on the page, in CSS pixels (for tests that click on it). */
+  screenPosition(point: Vec3): { x: number; y: number };
+  /** Resolves once the link written for the current scene is in the address bar. */
+  settled(): Promise<void>;
+  /** Draws now and reads the canvas back: RGBA rows bottom-up, base64 (for pixel tests). */
+  readPixels(): { width: number; height: number; data: string };
+}
+
+function base64OfBytes(bytes: Uint8Array): string {
+  let text = '';
+  const chunk = 0x8000;
+  for (let i = 0; i < bytes.length; i += chunk) {
+    text += String.fromCharCode(...bytes.subarray(i, i + chunk));
+  }
+  return btoa(text);
+}
+
+const sameVec3 = (a: Vec3, b: Vec3): boolean => a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
+const sameCamera = (a: CameraView, b: CameraView): boolean =>
+  sameVec3(a.position, b.position) && sameVec3(a.target, b.target);
+
+function prefersReducedMotion(): boolean {
+  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+}
+
+export async function startApp(
+  root: HTMLElement,
+  options: AppOptions = {},
+): Promise<MotionLabHandle> {
+  root.classList.add('app');
+  root.replaceChildren();
+  const toolbarSlot = element('header', { className: 'app__toolbar' });
+  const viewportSlot = element('main', {
+    className: 'app__viewport',
+    attributes: { 'aria-label': '3D view' },
+  });
+  const main = element('div', { className: 'app__main', children: [viewportSlot] });
+  const timelineSlot = element('footer', { className: 'app__timeline' });
+  root.append(toolbarSlot, main, timelineSlot);
+
+  const notices = createNotices(viewportSlot);
+  const store = new SceneStore(defaultScene());
+  const editor = new EditorState();
+  const playback = new Playback(() => store.scene.timeline);
+  const viewport = new Viewport(viewportSlot);
+
+  // Title and legend over the canvas: text only (a title may come from anyone's link).
+  const title = element('p', { className: 'overlay__title' });
+  const legend = element('ul', {
+    className: 'legend',
+    attributes: { 'aria-label': 'Legend' },
+    children: [
+      element('li', {
+        children: [
+          element('span', {
+            className: 'legend__swatch',
+            attributes: { style: `background:${EQUAL_U_COLOR}` },
+          }),
+          'equal Δu (parameter)',
+        ],
+      }),
+      element('li', {
+        children: [
+          element('span', {
+            className: 'legend__swatch',
+            attributes: { style: `background:${EQUAL_S_COLOR}` },
+          }),
+          'equal Δs (arc length)',
+        ],
+      }),
+    ],
+  });
+  viewportSlot.append(element('div', { className: 'overlay', children: [title, legend] }));
+
+  const curveLayer = createCurveLayer();
+  const beadLayer = createBeadLayer();
+  const objectLayer = createObjectLayer();
+  const layers: SceneLayer[] = [curveLayer, beadLayer, objectLayer];
+  // Other engineers' layers: one failing to build must not take the editor down.
+  for (const create of [] as (() => SceneLayer)[]) {
+    try {
+      layers.push(create());
+    } catch (error) {
+      console.error(error);
+    }
+  }
+  for (const layer of layers) viewport.addLayer(layer);
+
+  const notify = (message: string, kind: 'info' | 'error' = 'info'): void =>
+    kind === 'error' ? notices.error(message) : notices.info(message);
+
+  const context: AppContext = {
+    store,
+    getFrame: () => playback.frame,
+    setFrame: (frame) => playback.seek(frame),
+    onFrame: (listener) => playback.onChange(() => listener(playback.frame)),
+    getSelection: () => ({ ...editor.selection }),
+    onSelection: (listener) => editor.subscribe(listener),
+    notify,
+  };
+
+  // Camera and current frame belong in the link but are not edits: they are written with
+  // `replace` (no undo step), and kept when the user undoes an edit.
+  const syncViewState = (): void => {
+    const scene = store.scene;
+    const camera = viewport.cameraView();
+    const frame = playback.playing ? scene.timeline.frame : playback.frame;
+    let next: Scene = scene;
+    if (!sameCamera(camera, scene.view.camera)) next = setView(next, { camera });
+    if (frame !== scene.timeline.frame) next = setTimeline(next, { frame });
+    if (next !== scene) store.replace(next);
+  };
+  viewport.controls.addEventListener('end', syncViewState);
+
+  const selectedPoint = (): { curveId: string; index: number } | null => {
+    const { curveId, pointIndex } = editor.selection;
+    return curveId !== null && pointIndex !== null ? { curveId, index: pointIndex } : null;
+  };
+  const actions = {
+    newCurve: () => {
+      const added = addCurve(store.scene);
+      if (added === null) {
+        notify('This scene holds the most curves a link can carry.', 'error');
+        return;
+      }
+      store.commit(added.scene);
+      editor.select({ curveId: added.curveId, pointIndex: null });
+      editor.setDrawMode(true);
+      notify('New curve: click the work plane to place its points.');
+    },
+    undo: () => {
+      if (store.undo()) syncViewState();
+    },
+    redo: () => {
+      if (store.redo()) syncViewState();
+    },
+    insertPoint: () => {
+      const selected = selectedPoint();
+      if (selected === null) {
+        notify('Select a point first: the new one goes between it and the next.');
+        return;
+      }
+      const next = insertAfter(store.scene, selected.curveId, selected.index);
+      if (next === store.scene) return;
+      store.commit(next);
+      editor.select({ pointIndex: selected.index + 1 });
+    },
+    deletePoint: () => {
+      const selected = selectedPoint();
+      if (selected === null) return;
+      store.commit(deletePoint(store.scene, selected.curveId, selected.index));
+      const remaining =
+        store.scene.curves.find((c) => c.id === selected.curveId)?.points.length ?? 0;
+      editor.select({
+        pointIndex: remaining === 0 ? null : Math.min(selected.index, remaining - 1),
+      });
+    },
+    copyLink: () => void sharing.copyLink(),
+    copyEmbedCode: () => void sharing.copyEmbedCode(),
+  };
+
+  const sharing = await startSharing({
+    store,
+    storage: options.storage === undefined ? safeLocalStorage() : options.storage,
+    notices,
+    onLoad(scene, frame) {
+      viewport.setCameraView(scene.view.camera);
+      playback.seek(frame ?? scene.timeline.frame);
+      editor.select({ curveId: null, objectId: null, pointIndex: null });
+    },
+  });
+  root.classList.toggle('app--embed', sharing.embed);
+
+  if (!sharing.embed) {
+    const toolbar = toolbarSlot;
+    mountToolbar(toolbar, store, editor, actions);
+    const side: SidePanel = mountSidePanel(
+      main,
+      context,
+      [
+        { id: 'arc-length', label: 'Arc length', mount: mountArcLengthPanel },
+        { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
+        { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
+        { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
+        { id: 'scene', label: 'Scene', mount: mountSceneSettings },
+      ],
+      'arc-length',
+    );
+    mountPointInspector(side.header, store, editor, actions);
+    attachEditor(viewport, store, editor, notify);
+    attachKeyboard(window, {
+      togglePlay: () => playback.toggle(),
+      step: (delta) => playback.step(delta),
+      first: () => {
+        playback.pause();
+        playback.seek(0);
+      },
+      last: () => {
+        playback.pause();
+        playback.seek(store.scene.timeline.frames);
+      },
+      undo: actions.undo,
+      redo: actions.redo,
+      deletePoint: actions.deletePoint,
+      insertPoint: actions.insertPoint,
+      toggleDrawMode: () => editor.setDrawMode(!editor.drawMode),
+      newCurve: actions.newCurve,
+      escape: () => {
+        if (editor.drawMode) editor.setDrawMode(false);
+        else editor.select({ pointIndex: null });
+      },
+    });
+  } else {
+    toolbarSlot.remove();
+    attachKeyboard(window, {
+      togglePlay: () => playback.toggle(),
+      step: (delta) => playback.step(delta),
+      first: () => playback.seek(0),
+      last: () => playback.seek(store.scene.timeline.frames),
+      undo: () => undefined,
+      redo: () => undefined,
+      deletePoint: () => undefined,
+      insertPoint: () => undefined,
+      toggleDrawMode: () => undefined,
+      newCurve: () => undefined,
+      escape: () => undefined,
+    });
+  }
+  mountTimelineBar(timelineSlot, store, playback);
+
+  // The view follows the store and the clock, batched to one update per animation frame.
+  let sceneChanged = true;
+  let frameChanged = true;
+  let pausedFrameTimer: ReturnType<typeof setTimeout> | undefined;
+  store.subscribe((scene) => {
+    sceneChanged = true;
+    playback.clamp();
+    const { curveId, pointIndex } = editor.selection;
+    if (curveId !== null) {
+      const curve = scene.curves.find((c) => c.id === curveId);
+      if (curve === undefined) editor.select({ curveId: null, pointIndex: null });
+      else if (pointIndex !== null && pointIndex >= curve.points.length) {
+        editor.select({ pointIndex: curve.points.length > 0 ? curve.points.length - 1 : null });
+      }
+    }
+  });
+  playback.onChange(() => {
+    frameChanged = true;
+    clearTimeout(pausedFrameTimer);
+    if (!playback.playing) pausedFrameTimer = setTimeout(syncViewState, 200);
+  });
+  const layerContext = (): LayerContext => ({
+    selectedObjectId: editor.selection.objectId,
+    selectedCurveId: editor.selection.curveId,
+  });
+  editor.subscribe(() => {
+    const { curveId, pointIndex } = editor.selection;
+    curveLayer.setSelectedPoint(curveId, pointIndex);
+    sceneChanged = true;
+  });
+
+  const stats = { ticks: 0, jsMilliseconds: 0 };
+  const renderTitle = (): void => {
+    title.textContent = store.scene.title;
+    title.hidden = store.scene.title === '';
+  };
+  const tick = (now: number): void => {
+    const start = performance.now();
+    playback.tick(now);
+    if (sceneChanged || frameChanged) {
+      if (sceneChanged) renderTitle();
+      viewport.update(store.scene, playback.frame, layerContext());
+      sceneChanged = false;
+      frameChanged = false;
+    }
+    viewport.renderIfNeeded();
+    stats.ticks += 1;
+    stats.jsMilliseconds += performance.now() - start;
+    requestAnimationFrame(tick);
+  };
+
+  const autoplay = options.autoplay ?? !prefersReducedMotion();
+  if (autoplay) playback.play();
+  // The first frame is drawn right away, not one animation frame later.
+  tick(performance.now());
+
+  return {
+    get frames() {
+      return viewport.frames;
+    },
+    store,
+    playback,
+    editor,
+    viewport,
+    notices,
+    sharing,
+    beads: (set) => beadLayer.positions(set),
+    stats,
+    screenPosition(point) {
+      const rect = viewport.canvas.getBoundingClientRect();
+      const v = viewport.camera.position
+        .clone()
+        .set(point[0], point[1], point[2])
+        .project(viewport.camera);
+      return {
+        x: rect.left + ((v.x + 1) / 2) * rect.width,
+        y: rect.top + ((1 - v.y) / 2) * rect.height,
+      };
+    },
+    settled: () => sharing.settled(),
+    readPixels() {
+      // Read in the same task as the draw: without preserveDrawingBuffer the buffer is only
+      // guaranteed until the frame is presented.
+      viewport.update(store.scene, playback.frame, layerContext());
+      viewport.render();
+      const gl = viewport.renderer.getContext();
+      const width = gl.drawingBufferWidth;
+      const height = gl.drawingBufferHeight;
+      const bytes = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
+      return { width, height, data: base64OfBytes(bytes) };
+    },
+  };
+}
+
+function safeLocalStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    // Storage can be blocked (privacy settings, a sandboxed iframe): work without it.
+    return null;
+  }
+}

@@ -1,0 +1,221 @@
+/**
+ * Pointer editing in the 3D view, with pointer events throughout so mouse, touch and pen all
+ * work. Press on a handle: select the point and drag it on the plane through it parallel to the
+ * work plane (with Shift, on the plane facing the camera, to move it in depth). Press elsewhere:
+ * the orbit camera takes over. In draw mode a click (a press that did not move) on the work plane
+ * appends a point to the active curve. A whole drag is one undo step (coalesced in the store).
+ */
+import { Plane, Vector2 } from 'three';
+import type { Vec3 } from '../core/vector';
+import { createCurveSpec, createObject } from '../sim/default-scene';
+import { SCENE_LIMITS } from '../sim/schema';
+import type { Scene } from '../sim/scene';
+import type { SceneStore } from '../sim/store';
+import type { Viewport } from '../scene/viewport';
+import {
+  cameraFacingPlane,
+  nearestPointOnScreen,
+  pointerOnPlane,
+  workPlaneThrough,
+} from '../scene/work-plane';
+import type { EditorState } from '../ui/editor-state';
+import { appendPoint, movePoint } from '../ui/scene-edits';
+import { activeCurveId } from '../ui/toolbar';
+
+/** A press that moves less than this (CSS pixels) is a click, not an orbit or a drag. */
+const CLICK_SLOP_PIXELS = 5;
+/** Pick radius by pointer kind: a fingertip needs a bigger target than a mouse. */
+const PICK_RADIUS: Record<string, number> = { mouse: 10, pen: 14, touch: 24 };
+
+interface Drag {
+  readonly pointerId: number;
+  readonly curveId: string;
+  readonly index: number;
+  readonly plane: Plane;
+  /** Point minus where the pointer ray first met the plane, so the point does not jump. */
+  readonly offset: Vec3;
+  readonly key: string;
+  moved: boolean;
+}
+
+/** Adds a point to the active curve, creating a curve (and an object to ride it) if none exists. */
+export function addPoint(
+  scene: Scene,
+  selectedCurveId: string | null,
+  point: Vec3,
+): { scene: Scene; curveId: string; index: number } | null {
+  const curveId = activeCurveId(scene, selectedCurveId);
+  if (curveId === null) {
+    const curve = createCurveSpec({ points: [point] }, []);
+    const objects = scene.objects.length > 0 ? scene.objects : [createObject(curve.id)];
+    return { scene: { ...scene, curves: [curve], objects }, curveId: curve.id, index: 0 };
+  }
+  const curve = scene.curves.find((c) => c.id === curveId)!;
+  if (curve.points.length >= SCENE_LIMITS.pointsPerCurve) return null;
+  return { scene: appendPoint(scene, curveId, point), curveId, index: curve.points.length };
+}
+
+/**
+ * A new empty curve (the default family) with an object of its own to ride it, so what the user
+ * draws next is animated at once. Null when the scene already holds the most curves or objects.
+ */
+export function addCurve(scene: Scene): { scene: Scene; curveId: string } | null {
+  if (scene.curves.length >= SCENE_LIMITS.curves) return null;
+  const curve = createCurveSpec(
+    {},
+    scene.curves.map((c) => c.id),
+  );
+  const objects =
+    scene.objects.length < SCENE_LIMITS.objects
+      ? [
+          ...scene.objects,
+          createObject(
+            curve.id,
+            {},
+            scene.objects.map((o) => o.id),
+          ),
+        ]
+      : scene.objects;
+  return { scene: { ...scene, curves: [...scene.curves, curve], objects }, curveId: curve.id };
+}
+
+export function attachEditor(
+  viewport: Viewport,
+  store: SceneStore,
+  editor: EditorState,
+  notify: (message: string, kind?: 'info' | 'error') => void,
+): () => void {
+  const canvas = viewport.canvas;
+  const ndc = new Vector2();
+  let drag: Drag | null = null;
+  let press: { pointerId: number; x: number; y: number } | null = null;
+  let gestures = 0;
+
+  const pickHandle = (event: PointerEvent): { curveId: string; index: number } | null => {
+    viewport.pointerToNdc(event.clientX, event.clientY, ndc);
+    const rect = canvas.getBoundingClientRect();
+    const radius = PICK_RADIUS[event.pointerType] ?? PICK_RADIUS.mouse!;
+    // The active curve first, so overlapping handles of two curves pick the one being edited.
+    const active = activeCurveId(store.scene, editor.selection.curveId);
+    const ordered = [...store.scene.curves].sort((a, b) =>
+      a.id === active ? -1 : b.id === active ? 1 : 0,
+    );
+    for (const curve of ordered) {
+      const index = nearestPointOnScreen(curve.points, viewport.camera, ndc, rect, radius);
+      if (index !== null) return { curveId: curve.id, index };
+    }
+    return null;
+  };
+
+  const selectedPoint = (): Vec3 | null => {
+    const { curveId, pointIndex } = editor.selection;
+    if (curveId === null || pointIndex === null) return null;
+    return store.scene.curves.find((c) => c.id === curveId)?.points[pointIndex] ?? null;
+  };
+
+  const onPointerDown = (event: PointerEvent): void => {
+    if (event.button !== 0 || drag !== null) return;
+    const handle = pickHandle(event);
+    if (handle === null) {
+      press = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
+      return;
+    }
+    // Keep the orbit controls from seeing this press: it is a drag of the point.
+    viewport.controls.enabled = false;
+    event.stopPropagation();
+    event.preventDefault();
+    editor.select({ curveId: handle.curveId, pointIndex: handle.index });
+    const point = store.scene.curves.find((c) => c.id === handle.curveId)!.points[handle.index]!;
+    const plane = event.shiftKey
+      ? cameraFacingPlane(viewport.camera, point)
+      : workPlaneThrough(store.scene.view.workPlane, point);
+    viewport.pointerToNdc(event.clientX, event.clientY, ndc);
+    const hit = pointerOnPlane(viewport.camera, ndc, plane);
+    gestures += 1;
+    drag = {
+      pointerId: event.pointerId,
+      curveId: handle.curveId,
+      index: handle.index,
+      plane,
+      offset: hit ? [point[0] - hit[0], point[1] - hit[1], point[2] - hit[2]] : [0, 0, 0],
+      key: `drag-${gestures}`,
+      moved: false,
+    };
+    canvas.setPointerCapture(event.pointerId);
+  };
+
+  const onPointerMove = (event: PointerEvent): void => {
+    if (drag === null || event.pointerId !== drag.pointerId) return;
+    viewport.pointerToNdc(event.clientX, event.clientY, ndc);
+    const hit = pointerOnPlane(viewport.camera, ndc, drag.plane);
+    if (hit === null) return;
+    const point: Vec3 = [hit[0] + drag.offset[0], hit[1] + drag.offset[1], hit[2] + drag.offset[2]];
+    if (point.some((c) => Math.abs(c) > SCENE_LIMITS.coordinate)) return;
+    const { curveId, index, key } = drag;
+    drag.moved = true;
+    store.update((scene) => movePoint(scene, curveId, index, point), { coalesce: key });
+  };
+
+  const endDrag = (event: PointerEvent): void => {
+    if (drag === null || event.pointerId !== drag.pointerId) return;
+    if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+    drag = null;
+    viewport.controls.enabled = true;
+    store.endGesture();
+  };
+
+  const onPointerUp = (event: PointerEvent): void => {
+    if (drag !== null) {
+      endDrag(event);
+      return;
+    }
+    if (press === null || press.pointerId !== event.pointerId) return;
+    const moved = Math.hypot(event.clientX - press.x, event.clientY - press.y);
+    press = null;
+    if (moved > CLICK_SLOP_PIXELS) return;
+    if (!editor.drawMode) {
+      editor.select({ pointIndex: null });
+      return;
+    }
+    const through = editor.planeThroughSelected ? selectedPoint() : null;
+    const plane = workPlaneThrough(store.scene.view.workPlane, through);
+    viewport.pointerToNdc(event.clientX, event.clientY, ndc);
+    const hit = pointerOnPlane(viewport.camera, ndc, plane);
+    if (hit === null) {
+      notify('The work plane is edge-on from here: turn the view, or choose another plane.');
+      return;
+    }
+    const added = addPoint(store.scene, editor.selection.curveId, hit);
+    if (added === null) {
+      notify(`A curve holds at most ${SCENE_LIMITS.pointsPerCurve} points.`, 'error');
+      return;
+    }
+    store.commit(added.scene);
+    editor.select({ curveId: added.curveId, pointIndex: added.index });
+  };
+
+  const onPointerCancel = (event: PointerEvent): void => {
+    press = null;
+    endDrag(event);
+  };
+
+  const container = canvas.parentElement ?? canvas;
+  // Capture phase on the container: decide before OrbitControls (on the canvas) sees the press.
+  container.addEventListener('pointerdown', onPointerDown, { capture: true });
+  canvas.addEventListener('pointermove', onPointerMove);
+  canvas.addEventListener('pointerup', onPointerUp);
+  canvas.addEventListener('pointercancel', onPointerCancel);
+  const updateCursor = (): void => {
+    canvas.classList.toggle('viewport__canvas--draw', editor.drawMode);
+  };
+  const unsubscribe = editor.subscribe(updateCursor);
+  updateCursor();
+
+  return () => {
+    unsubscribe();
+    container.removeEventListener('pointerdown', onPointerDown, { capture: true });
+    canvas.removeEventListener('pointermove', onPointerMove);
+    canvas.removeEventListener('pointerup', onPointerUp);
+    canvas.removeEventListener('pointercancel', onPointerCancel);
+  };
+}
