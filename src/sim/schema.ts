@@ -441,7 +441,9 @@ export function formatPath(path: readonly PathItem[] | undefined): string {
 }
 
 function describeIssue(issue: v.BaseIssue<unknown>): ValidationIssue {
-  const path = formatPath(issue.path);
+  // An extra item of a fixed-length list is reported at the item; the list is what is wrong.
+  const extraItem = issue.type === 'strict_tuple' && issue.expected === 'never';
+  const path = formatPath(extraItem ? issue.path?.slice(0, -1) : issue.path);
   const last = issue.path?.[issue.path.length - 1];
   const missing =
     last !== undefined &&
