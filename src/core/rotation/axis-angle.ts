@@ -35,6 +35,7 @@ export function fromAxisAngle(axis: Vec3, angle: Radians): Quaternion {
  * The axis and angle of the rotation q, with the angle in [0, π]: of q and −q the one with w ≥ 0
  * is used, and α = 2·atan2(|v|, |w|). atan2 keeps full relative accuracy near 0 and π, where
  * acos(w) would lose half the digits. Any non-zero length of q works (the ratio |v|/|w| is used).
+ * At exactly 180° the axis is the one of ±n whose first non-zero component is positive.
  *
  * Degenerate input: the identity (and the zero quaternion) has no axis; the result is
  * { axis: [1, 0, 0], angle: 0 }.
@@ -44,7 +45,10 @@ export function toAxisAngle(q: Quaternion): AxisAngle {
   const [w, x, y, z] = q;
   const vectorLength = Math.sqrt(x * x + y * y + z * z);
   if (vectorLength === 0) return { axis: X_AXIS, angle: radians(0) };
-  const sign = w < 0 ? -1 : 1;
+  // At exactly 180° (w = 0) n and −n are the same rotation: the axis with its first non-zero
+  // component positive is taken, so q and −q report the same one.
+  const leading = x !== 0 ? x : y !== 0 ? y : z;
+  const sign = w < 0 || (w === 0 && leading < 0) ? -1 : 1;
   const k = sign / vectorLength;
   return {
     axis: [x * k, y * k, z * k],

@@ -74,8 +74,9 @@ const clampUnitInterval = (value: number): number => (value < -1 ? -1 : value > 
  * absorbs the whole rotation about the two aligned axes.
  * q must be a unit quaternion; q and −q give the same angles.
  *
- * Accuracy: the round trip fromEuler(toEuler(q)) reproduces q (up to sign) to ≈1e-15 away from
- * gimbal lock; within it, to ≈1e-7 of the outer angles (the lost degree of freedom).
+ * Accuracy: the round trip fromEuler(toEuler(q)) reproduces ±q to ≈1e-15/|cos| of the middle
+ * angle (the outer angles come from entries that shrink like that cosine); within gimbal lock
+ * (|cos| ≤ 4.5e-4) the decomposition takes cos = 0 and misplaces q by up to |cos| (three.js alike).
  */
 export function toEuler(q: Quaternion, order: EulerOrder): EulerAngles {
   requireFiniteQuaternion(q, 'q');

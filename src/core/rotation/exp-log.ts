@@ -63,7 +63,7 @@ export function power(q: Quaternion, t: number): Quaternion {
 
 /** @internal */
 export function expPureUnchecked(v: Vec3): Quaternion {
-  const angle = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const angle = vectorLength(v[0], v[1], v[2]);
   const k = angle === 0 ? 1 : Math.sin(angle) / angle;
   return [Math.cos(angle), v[0] * k, v[1] * k, v[2] * k];
 }
@@ -71,8 +71,17 @@ export function expPureUnchecked(v: Vec3): Quaternion {
 /** @internal */
 export function logUnitUnchecked(q: Quaternion): Vec3 {
   const [w, x, y, z] = q;
-  const vectorLength = Math.sqrt(x * x + y * y + z * z);
-  if (vectorLength === 0) return w < 0 ? [Math.PI, 0, 0] : [0, 0, 0];
-  const k = Math.atan2(vectorLength, w) / vectorLength;
+  const length = vectorLength(x, y, z);
+  if (length === 0) return w < 0 ? [Math.PI, 0, 0] : [0, 0, 0];
+  const k = Math.atan2(length, w) / length;
   return [x * k, y * k, z * k];
+}
+
+/**
+ * √(x² + y² + z²) without underflow: squares of components below ≈1e-154 vanish, so tiny vectors
+ * (a rotation by 1e-200 rad is still a rotation) are measured by Math.hypot instead.
+ */
+function vectorLength(x: number, y: number, z: number): number {
+  const length = Math.sqrt(x * x + y * y + z * z);
+  return length < 1e-150 ? Math.hypot(x, y, z) : length;
 }
