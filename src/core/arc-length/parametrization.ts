@@ -1,0 +1,583 @@
+/**
+ * The arc-length parametrization of a curve: G(u) = s and its inverse G⁻¹(s) = u (the seed's
+ * "If we have G, then knowing G⁻¹ allows us to compute the parameter values corresponding to a
+ * certain length"), built once per curve as an immutable value.
+ *
+ * Build: the curve's breakpoints cut [0, 1] into cells. On a cell [a, b] (t ∈ [−1, 1] maps to
+ * u = m + r t) the speed |P′| is sampled at the 5 Gauss–Legendre nodes, and value and slope
+ * d|P′|/du = (P′ · P″)/|P′| are taken exactly at both ends. The degree-8 polynomial matching
+ * those 9 data is the speed model; its integral S(t) gives s(u) on the cell in closed form
+ * (exact for polynomial speeds of degree ≤ 9, like the 5-point Gauss rule it contains). The
+ * model's error is estimated by the gap, at the cell's middle, between it and the degree-6 model
+ * of the 7 values alone (an error of order h⁷ against h¹⁰, so an overestimate), divided by the
+ * speed there to give an error in u. A cell whose estimate exceeds 10 × `tolerance` is split into
+ * as many equal parts as that order predicts (2–16), adaptively as in Guenter & Parent 1990.
+ *
+ * Cusps (|P′| → 0 inside a cell: s(u) has a kink in its slope there, which no polynomial fits) are
+ * found where a failing cell's speed falls at its start and rises at its end steeply enough to
+ * reach ~0 inside: Gauss–Newton on P′(u) = 0, u ← u − (P′ · P″)/|P″|², quadratic at a true cusp
+ * and kept inside the cell, locates it and the cell is split there. On each side |P′| is smooth
+ * again (≈ |P″(c)| · |u − c|), so the speed model converges as fast as anywhere else; the one-sided
+ * slope at the cusp is ±|P″(c)|.
+ *
+ * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
+ * index over [0, L] finds the cell in O(1); a quintic Hermite in s built from the exact
+ * du/ds = 1/|P′| and d²u/ds² = −(P′ · P″)/|P′|⁴ at the ends gives a first u, and one or two
+ * Newton steps on the polynomial r S(t) = s − s₀ (chosen per cell at build time from the quintic's
+ * error at the middle) finish it: quadratic convergence, no curve evaluation. Cells touching a
+ * cusp (du/ds infinite there) start from the square-root shape of s near the cusp and iterate
+ * bracketed Newton on S to convergence. s(u) is one evaluation of S.
+ *
+ * Error bound: |u(s) − exact| ≲ `tolerance` (default 1e-11) on every cell whose estimate above is
+ * faithful, which `npm run bench` checks against an independent reference (adaptive Gauss to
+ * 1e-15 plus bisection) on every benchmark curve. The length L is the sum of the cells' integrals,
+ * each exact to the 5-point Gauss rule's order: relative error ~1e-15.
+ *
+ * Degenerate input: a curve of length 0 (all control points equal) has L = 0, s(u) = 0 and
+ * u(s) = 0 for every s (every u names the same point; 0 is its start). A stationary piece inside
+ * the curve (repeated polyline points) has no length, so u(s) jumps across it (to its start).
+ * s outside [0, L] and u outside [0, 1] are clamped (three.js returns NaN past the end).
+ * NaN or ±Infinity raise a RangeError.
+ */
+import type { Curve } from '../curves/curve';
+import { requireFinite } from '../errors';
+import { PARAMETER_TOLERANCE, PARAMETRIZATION_TOLERANCE, RELATIVE_SPEED_ZERO } from '../tolerance';
+import type { ArcLength, Parameter } from '../units';
+import type { Vec3 } from '../vector';
+import { gaussLegendreRule } from './gauss-legendre';
+import { type Evaluations } from './method-result';
+
+export interface ArcLengthParametrizationOptions {
+  /** Target error of u(s) (default 1e-11). Smaller means more cells. */
+  readonly tolerance?: number;
+  /** Deepest subdivision of a cell (default 40: cells down to 2⁻⁴⁰ ≈ 1e-12 in u). */
+  readonly maxDepth?: number;
+}
+
+export interface ArcLengthParametrization {
+  readonly curve: Curve;
+  /** L, the length of the whole curve, in scene units. */
+  readonly length: ArcLength;
+  /** The u(s) error the table was built for (see the bound above). */
+  readonly tolerance: number;
+  /** Number of cells; `cuspCells` of them touch a cusp. */
+  readonly cells: number;
+  readonly cuspCells: number;
+  /** Curve evaluations the build spent. */
+  readonly evaluations: Evaluations;
+  /** s(u) = G(u) = LEN(0, u), u ∈ [0, 1] (clamped). */
+  arcLengthAt(u: Parameter): ArcLength;
+  /** u(s) = G⁻¹(s), s ∈ [0, L] (clamped). */
+  parameterAtArcLength(s: ArcLength): Parameter;
+  /** P(u(s)), s ∈ [0, L] (clamped). */
+  pointAtArcLength(s: ArcLength): Vec3;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The speed model on t ∈ [−1, 1], computed once: data d = [f(−1), f′(−1), f(x₁) … f(x₅), f(1),
+// f′(1)] (f′ = df/dt) → monomial coefficients of S(t) = ∫₋₁ᵗ f, and the error-estimate row.
+
+const GAUSS = gaussLegendreRule(5);
+const NODES = GAUSS.nodes;
+const DATA = 9; // 5 node values + value and slope at each end
+const DEGREE = DATA; // S has degree 9 (the speed model 8)
+
+/** Inverse of a small dense matrix by Gauss–Jordan elimination with partial pivoting. */
+function invert(matrix: readonly (readonly number[])[]): number[][] {
+  const n = matrix.length;
+  const a = matrix.map((row, i) => [
+    ...row,
+    ...Array.from({ length: n }, (_, j) => (i === j ? 1 : 0)),
+  ]);
+  for (let column = 0; column < n; column++) {
+    let pivot = column;
+    for (let r = column + 1; r < n; r++) {
+      if (Math.abs(a[r]![column]!) > Math.abs(a[pivot]![column]!)) pivot = r;
+    }
+    [a[column], a[pivot]] = [a[pivot]!, a[column]!];
+    const p = a[column]![column]!;
+    for (let k = 0; k < 2 * n; k++) a[column]![k]! /= p;
+    for (let r = 0; r < n; r++) {
+      if (r === column) continue;
+      const factor = a[r]![column]!;
+      for (let k = 0; k < 2 * n; k++) a[r]![k]! -= factor * a[column]![k]!;
+    }
+  }
+  return a.map((row) => row.slice(n));
+}
+
+/**
+ * Matrix (rows: coefficients of S, columns: data) of the integral of the polynomial interpolating
+ * the data at `conditions` ([t, 0] a value, [t, 1] a slope), with S(−1) = 0.
+ */
+function integralMatrix(conditions: readonly (readonly [number, number])[]): number[][] {
+  const size = conditions.length;
+  const vandermonde = conditions.map(([t, order]) =>
+    Array.from({ length: size }, (_, k) => (order === 0 ? t ** k : k === 0 ? 0 : k * t ** (k - 1))),
+  );
+  const inverse = invert(vandermonde);
+  const result = Array.from({ length: size + 1 }, () => new Array<number>(size).fill(0));
+  for (let k = 0; k < size; k++) {
+    for (let j = 0; j < size; j++) {
+      result[k + 1]![j]! += inverse[k]![j]! / (k + 1);
+      result[0]![j]! -= (inverse[k]![j]! * (-1) ** (k + 1)) / (k + 1);
+    }
+  }
+  return result;
+}
+
+const MODEL = integralMatrix([
+  [-1, 0],
+  [-1, 1],
+  ...NODES.map((t) => [t, 0] as const),
+  [1, 0],
+  [1, 1],
+]);
+/** Flattened row-major (DEGREE + 1) × DATA. */
+const MODEL_FLAT = Float64Array.from(MODEL.flat());
+/** S_model(0) − S_values-only(0) as a row over the data (the slope entries of the latter are 0). */
+const ESTIMATE_ROW = (() => {
+  const valuesOnly = integralMatrix([[-1, 0], ...NODES.map((t) => [t, 0] as const), [1, 0]])[0]!;
+  const row = MODEL[0]!.slice();
+  const valueColumns = [0, 2, 3, 4, 5, 6, 7];
+  valueColumns.forEach((column, i) => (row[column]! -= valuesOnly[i]!));
+  return Float64Array.from(row);
+})();
+/** A cell is accepted when the estimate is at most this many times the tolerance. */
+const ACCEPT_FACTOR = 10;
+/** Order in h of the estimate (the values-only model's error), used to predict the split. */
+const ESTIMATE_ORDER = 7;
+
+// Build scratch, shared: a build runs to completion without re-entering itself.
+const DATA_SCRATCH = new Float64Array(DATA);
+const COEFFICIENT_SCRATCH = new Float64Array(DEGREE + 1);
+const GUESS_SCRATCH = new Float64Array(6);
+
+const CELL_STRIDE = 16 + (DEGREE + 1) + DEGREE; // header, S, S′: layout in Builder
+
+// Cell kinds.
+const REGULAR = 0;
+const CUSP_AT_START = 1;
+const CUSP_AT_END = 2;
+const CUSP_AT_BOTH = 3;
+
+interface Node {
+  readonly u: number;
+  readonly speed: number;
+  /** P′ · P″ = |P′| d|P′|/du. */
+  readonly rate: number;
+  /** |P″|, the one-sided speed slope at a cusp. */
+  readonly bend: number;
+}
+
+/** The one-sided node at u: at a breakpoint a cell's end takes the derivative from the left. */
+function nodeAt(curve: Curve, u: number, fromLeft: boolean, width: number): Node {
+  // Piecewise curves return the derivative of the segment that starts at a breakpoint. For the
+  // left limit evaluate a hair inside (δ = 2⁻³⁶ of the cell) and step back with P″: error O(δ²).
+  const delta = fromLeft ? width * 1.4551915228366852e-11 : 0;
+  const d1 = curve.firstDerivative(u - delta);
+  const d2 = curve.secondDerivative(u - delta);
+  const x = d1[0] + delta * d2[0];
+  const y = d1[1] + delta * d2[1];
+  const z = d1[2] + delta * d2[2];
+  return {
+    u,
+    speed: Math.sqrt(x * x + y * y + z * z),
+    rate: x * d2[0] + y * d2[1] + z * d2[2],
+    bend: Math.sqrt(d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2]),
+  };
+}
+
+/** Horner evaluation of c[o] + c[o+1] t + … + c[o+degree] t^degree. */
+function horner(c: Float64Array, o: number, degree: number, t: number): number {
+  let value = c[o + degree] as number;
+  for (let k = degree - 1; k >= 0; k--) value = value * t + (c[o + k] as number);
+  return value;
+}
+
+/** Quintic Hermite on σ ∈ [0, 1] of values p, slopes v and second derivatives w at 0 and 1. */
+function quinticHermite(
+  p0: number,
+  v0: number,
+  w0: number,
+  p1: number,
+  v1: number,
+  w1: number,
+  out: Float64Array,
+  o: number,
+): void {
+  const d = p1 - p0;
+  out[o] = p0;
+  out[o + 1] = v0;
+  out[o + 2] = 0.5 * w0;
+  out[o + 3] = 10 * d - 6 * v0 - 4 * v1 - 1.5 * w0 + 0.5 * w1;
+  out[o + 4] = -15 * d + 8 * v0 + 7 * v1 + 1.5 * w0 - w1;
+  out[o + 5] = 6 * d - 3 * v0 - 3 * v1 - 0.5 * w0 + 0.5 * w1;
+}
+
+/**
+ * Build the arc-length parametrization of `curve` (method, error bound and degenerate cases in
+ * the file comment). Cost: 5 first-derivative evaluations per cell tried plus P′ and P″ at each
+ * cell boundary; a smooth cubic needs 4–10 cells, about 60–90 evaluations in all.
+ */
+export function createArcLengthParametrization(
+  curve: Curve,
+  options: ArcLengthParametrizationOptions = {},
+): ArcLengthParametrization {
+  const tolerance = requireFinite(options.tolerance ?? PARAMETRIZATION_TOLERANCE, 'tolerance');
+  if (!(tolerance > 0)) throw new RangeError(`tolerance must be positive, got ${tolerance}`);
+  const builder = new Builder(curve, ACCEPT_FACTOR * tolerance, options.maxDepth ?? 40);
+  builder.run();
+  return new CellTable(curve, tolerance, Float64Array.from(builder.cells), {
+    points: 0,
+    firstDerivatives: builder.firstDerivatives,
+    secondDerivatives: builder.secondDerivatives,
+  });
+}
+
+/**
+ * The adaptive build. A class rather than closures: its methods exist once, so a build allocates
+ * only its data (this matters: three.js builds its table in a few microseconds).
+ */
+class Builder {
+  firstDerivatives = 0;
+  secondDerivatives = 0;
+  zeroSpeed = 0;
+  // Accepted cells in order of u. Layout per cell (CELL_STRIDE numbers):
+  // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
+  // [6] radius r, [7] kind, [8] Newton steps, [9…14] quintic guess t(σ), [15] unused,
+  // [16…25] S coefficients (degree 9), [26…34] S′ coefficients (degree 8).
+  readonly cells: number[] = [];
+  /** Node speeds per subdivision depth: a cell's samples live until its refine returns. */
+  private readonly speedsAtDepth: Float64Array[] = [];
+
+  constructor(
+    private readonly curve: Curve,
+    private readonly threshold: number,
+    private readonly maxDepth: number,
+  ) {}
+
+  run(): void {
+    // First pass: the breakpoint pieces, sampled once; their Gauss lengths set the speed scale.
+    const breakpoints = this.curve.breakpoints;
+    const pieceCount = breakpoints.length - 1;
+    const pieceSpeeds = new Float64Array(5 * Math.max(pieceCount, 0));
+    let estimate = 0;
+    for (let i = 0; i < pieceCount; i++) {
+      const a = breakpoints[i] as number;
+      const b = breakpoints[i + 1] as number;
+      if (b > a) estimate += this.sample(a, b, pieceSpeeds.subarray(5 * i, 5 * i + 5));
+    }
+    this.zeroSpeed = RELATIVE_SPEED_ZERO * estimate;
+    for (let i = 0; i < pieceCount; i++) {
+      const a = breakpoints[i] as number;
+      const b = breakpoints[i + 1] as number;
+      if (!(b > a)) continue;
+      const speeds = this.speeds(0);
+      speeds.set(pieceSpeeds.subarray(5 * i, 5 * i + 5));
+      this.refine(this.node(a, false, 0), this.node(b, true, b - a), 0, false);
+    }
+  }
+
+  private speeds(depth: number): Float64Array {
+    let buffer = this.speedsAtDepth[depth];
+    if (buffer === undefined) {
+      buffer = new Float64Array(5);
+      this.speedsAtDepth[depth] = buffer;
+    }
+    return buffer;
+  }
+
+  private node(u: number, fromLeft: boolean, width: number): Node {
+    this.firstDerivatives += 1;
+    this.secondDerivatives += 1;
+    return nodeAt(this.curve, u, fromLeft, width);
+  }
+
+  /** The 5 Gauss node speeds of [a, b] into `out`; returns the Gauss length. */
+  private sample(a: number, b: number, out: Float64Array): number {
+    const middle = 0.5 * (a + b);
+    const radius = 0.5 * (b - a);
+    const weights = GAUSS.weights;
+    let sum = 0;
+    for (let i = 0; i < 5; i++) {
+      const d = this.curve.firstDerivative(middle + radius * (NODES[i] as number));
+      const v = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      out[i] = v;
+      sum += (weights[i] as number) * v;
+    }
+    this.firstDerivatives += 5;
+    return radius * sum;
+  }
+
+  /** Fills the data and the S coefficients of [a, b]; returns the model's u-error estimate. */
+  private fit(a: Node, b: Node, speeds: Float64Array): number {
+    const data = DATA_SCRATCH;
+    const coefficients = COEFFICIENT_SCRATCH;
+    const zeroSpeed = this.zeroSpeed;
+    const radius = 0.5 * (b.u - a.u);
+    data[0] = a.speed;
+    data[1] = radius * (a.speed > zeroSpeed ? a.rate / a.speed : a.bend);
+    for (let i = 0; i < 5; i++) data[2 + i] = speeds[i] as number;
+    data[7] = b.speed;
+    data[8] = radius * (b.speed > zeroSpeed ? b.rate / b.speed : -b.bend);
+    let gap = 0;
+    for (let j = 0; j < DATA; j++) gap += (ESTIMATE_ROW[j] as number) * (data[j] as number);
+    for (let k = 0; k <= DEGREE; k++) {
+      let c = 0;
+      for (let j = 0; j < DATA; j++) {
+        c += (MODEL_FLAT[k * DATA + j] as number) * (data[j] as number);
+      }
+      coefficients[k] = c;
+    }
+    // The middle speed is the 3rd Gauss node's (x₃ = 0); gap·r is a length, /speed a parameter.
+    const middleSpeed = speeds[2] as number;
+    return middleSpeed > zeroSpeed ? Math.abs(gap * radius) / middleSpeed : Infinity;
+  }
+
+  private accept(a: Node, b: Node): void {
+    const coefficients = COEFFICIENT_SCRATCH;
+    const guess = GUESS_SCRATCH;
+    const zeroSpeed = this.zeroSpeed;
+    const radius = 0.5 * (b.u - a.u);
+    let total = 0;
+    for (let k = 0; k <= DEGREE; k++) total += coefficients[k] as number;
+    const length = radius * total;
+    if (!(length > 0)) return; // a stationary piece has no arc length to map
+    const startCusp = !(a.speed > zeroSpeed);
+    const endCusp = !(b.speed > zeroSpeed);
+    const kind = startCusp
+      ? endCusp
+        ? CUSP_AT_BOTH
+        : CUSP_AT_START
+      : endCusp
+        ? CUSP_AT_END
+        : REGULAR;
+    let steps = 0;
+    guess.fill(0);
+    if (kind === REGULAR) {
+      // t(σ) with σ = (s − s₀)/length: dt/dσ = length/(r|P′|), d²t/dσ² = −length² v′/(r|P′|³).
+      const slopeA = a.rate / a.speed;
+      const slopeB = b.rate / b.speed;
+      quinticHermite(
+        -1,
+        length / (radius * a.speed),
+        (-length * length * slopeA) / (radius * a.speed * a.speed * a.speed),
+        1,
+        length / (radius * b.speed),
+        (-length * length * slopeB) / (radius * b.speed * b.speed * b.speed),
+        guess,
+        0,
+      );
+      // Its error at the middle (t = 0, σ = r S(0)/length) sets the Newton steps per query:
+      // each squares the error, so 1 step from ≤ 1e-7, 2 from ≤ 1e-4, else 3.
+      const error = Math.abs(horner(guess, 0, 5, (radius * (coefficients[0] as number)) / length));
+      steps = error <= 1e-7 ? 1 : error <= 1e-4 ? 2 : 3;
+    }
+    const cells = this.cells;
+    cells.push(a.u, b.u, 0, length, 1 / length, 0.5 * (a.u + b.u), radius, kind, steps);
+    for (let k = 0; k < 6; k++) cells.push(guess[k] as number);
+    cells.push(0);
+    for (let k = 0; k <= DEGREE; k++) cells.push(coefficients[k] as number);
+    for (let k = 1; k <= DEGREE; k++) cells.push(k * (coefficients[k] as number));
+  }
+
+  /** Fit [a, b] from the samples in `speeds(depth)`; accept it or split it and recurse. */
+  private refine(a: Node, b: Node, depth: number, searched: boolean): void {
+    const error = this.fit(a, b, this.speeds(depth));
+    if (error <= this.threshold || depth >= this.maxDepth) {
+      this.accept(a, b);
+      return;
+    }
+    if (!searched && a.rate < 0 && b.rate > 0) {
+      const cusp = this.locateSpeedMinimum(a, b);
+      if (cusp !== null) {
+        const c = this.node(cusp, false, 0);
+        this.sample(a.u, c.u, this.speeds(depth + 1));
+        this.refine(a, c, depth + 1, true);
+        this.sample(c.u, b.u, this.speeds(depth + 1));
+        this.refine(c, b, depth + 1, true);
+        return;
+      }
+    }
+    // The estimate shrinks like h^ESTIMATE_ORDER: split into as many parts as that predicts.
+    const predicted = Math.ceil(1.25 * Math.pow(error / this.threshold, 1 / ESTIMATE_ORDER));
+    const parts = Number.isFinite(predicted) ? Math.min(16, Math.max(2, predicted)) : 2;
+    let start = a;
+    for (let k = 1; k <= parts; k++) {
+      const end = k === parts ? b : this.node(a.u + ((b.u - a.u) * k) / parts, false, 0);
+      this.sample(start.u, end.u, this.speeds(depth + 1));
+      this.refine(start, end, depth + 1, searched);
+      start = end;
+    }
+  }
+
+  /**
+   * Where |P′| reaches ~0 inside (a, b), or null. The speed's tangent lines at both ends meet
+   * at a lower bound of a convex speed profile; only when that bound is near 0 is a cusp
+   * plausible and worth the Gauss–Newton search.
+   */
+  private locateSpeedMinimum(a: Node, b: Node): number | null {
+    const slopeA = a.rate / a.speed;
+    const slopeB = b.rate / b.speed;
+    const meet = (b.speed - a.speed + slopeA * a.u - slopeB * b.u) / (slopeA - slopeB);
+    const bound = a.speed + slopeA * (meet - a.u);
+    if (!(bound < 0.1 * Math.max(a.speed, b.speed))) return null;
+    let lo = a.u;
+    let hi = b.u;
+    let u = meet > lo && meet < hi ? meet : 0.5 * (lo + hi);
+    for (let iteration = 0; iteration < 60; iteration++) {
+      const d1 = this.curve.firstDerivative(u);
+      const d2 = this.curve.secondDerivative(u);
+      this.firstDerivatives += 1;
+      this.secondDerivatives += 1;
+      const rate = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
+      const bend = d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2];
+      if (Math.sqrt(d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]) <= this.zeroSpeed) break;
+      if (rate < 0) lo = u;
+      else hi = u;
+      let next = bend > 0 ? u - rate / bend : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const step = Math.abs(next - u);
+      u = next;
+      if (step <= PARAMETER_TOLERANCE) break;
+    }
+    const width = b.u - a.u;
+    // A minimum at (almost) an end needs no split: the end already is a cell boundary.
+    return u - a.u > 1e-9 * width && b.u - u > 1e-9 * width ? u : null;
+  }
+}
+
+/** The built table and its queries (see the file comment). Immutable once constructed. */
+class CellTable implements ArcLengthParametrization {
+  readonly length: ArcLength;
+  readonly cells: number;
+  readonly cuspCells: number;
+  private readonly cellStart: Float64Array;
+  private readonly bucketCell: Int32Array;
+  private readonly bucketScale: number;
+
+  constructor(
+    readonly curve: Curve,
+    readonly tolerance: number,
+    private readonly table: Float64Array,
+    readonly evaluations: Evaluations,
+  ) {
+    const count = table.length / CELL_STRIDE;
+    const cellStart = new Float64Array(count + 1);
+    let cuspCells = 0;
+    for (let i = 0; i < count; i++) {
+      const o = i * CELL_STRIDE;
+      table[o + 2] = cellStart[i] as number;
+      cellStart[i + 1] = (cellStart[i] as number) + (table[o + 3] as number);
+      if (table[o + 7] !== REGULAR) cuspCells++;
+    }
+    const total = cellStart[count] as number;
+    // Uniform index over [0, L]: bucket k holds the cell containing s = k·L/B, so a query walks
+    // at most a step or two forward from it. B = 4 × cells keeps the walk short for any spacing.
+    const buckets = Math.max(1, 4 * count);
+    const bucketCell = new Int32Array(buckets + 1);
+    for (let k = 0, i = 0; k <= buckets; k++) {
+      const s = (k * total) / buckets;
+      while (i < count - 1 && s >= (cellStart[i + 1] as number)) i++;
+      bucketCell[k] = i;
+    }
+    this.length = total as ArcLength;
+    this.cells = count;
+    this.cuspCells = cuspCells;
+    this.cellStart = cellStart;
+    this.bucketCell = bucketCell;
+    this.bucketScale = total > 0 ? buckets / total : 0;
+    Object.freeze(this);
+  }
+
+  arcLengthAt(u: Parameter): ArcLength {
+    requireFinite(u, 'u');
+    const { table, cellStart, cells: count } = this;
+    if (count === 0) return 0 as ArcLength;
+    const v = u < 0 ? 0 : u > 1 ? 1 : u;
+    let lo = 0;
+    let hi = count - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if ((table[mid * CELL_STRIDE] as number) <= v) lo = mid;
+      else hi = mid - 1;
+    }
+    const o = lo * CELL_STRIDE;
+    if (v >= (table[o + 1] as number)) return cellStart[lo + 1] as ArcLength;
+    if (v <= (table[o] as number)) return cellStart[lo] as ArcLength;
+    const radius = table[o + 6] as number;
+    const t = (v - (table[o + 5] as number)) / radius;
+    return ((cellStart[lo] as number) + radius * horner(table, o + 16, DEGREE, t)) as ArcLength;
+  }
+
+  parameterAtArcLength(s: ArcLength): Parameter {
+    return this.parameterAt(requireFinite(s, 's')) as Parameter;
+  }
+
+  pointAtArcLength(s: ArcLength): Vec3 {
+    return this.curve.point(this.parameterAt(requireFinite(s, 's')));
+  }
+
+  private parameterAt(s: number): number {
+    const total = this.length;
+    if (!(total > 0)) return 0;
+    const { table, cellStart } = this;
+    const last = this.cells - 1;
+    const x = s < 0 ? 0 : s > total ? total : s;
+    let i = this.bucketCell[(x * this.bucketScale) | 0] as number;
+    while (i < last && x >= (cellStart[i + 1] as number)) i++;
+    const o = i * CELL_STRIDE;
+    const offset = x - (table[o + 2] as number);
+    const sigma = offset * (table[o + 4] as number);
+    const radius = table[o + 6] as number;
+    const target = offset / radius; // solve S(t) = target
+    const kind = table[o + 7] as number;
+    let t: number;
+    if (kind === REGULAR) {
+      t = horner(table, o + 9, 5, sigma);
+      for (let step = table[o + 8] as number; step > 0; step--) {
+        t -= (horner(table, o + 16, DEGREE, t) - target) / horner(table, o + 26, DEGREE - 1, t);
+      }
+      t = t < -1 ? -1 : t > 1 ? 1 : t;
+    } else {
+      t = solveNearCusp(table, o, kind, sigma, target);
+    }
+    return (table[o + 5] as number) + radius * t;
+  }
+}
+
+/**
+ * t ∈ [−1, 1] with S(t) = target on a cell touching a cusp. Near a cusp at the start
+ * s − s₀ ≈ ½|P″|(u − a)², so t = −1 + 2√σ is the first guess (mirrored for a cusp at the end);
+ * then Newton on the polynomial S, kept in the bracket and bisecting when a step leaves it
+ * (Press et al., Numerical Recipes, 3rd ed., §9.4). Converges to PARAMETER_TOLERANCE in t.
+ */
+function solveNearCusp(
+  cells: Float64Array,
+  o: number,
+  kind: number,
+  sigma: number,
+  target: number,
+): number {
+  let lo = -1;
+  let hi = 1;
+  let t =
+    kind === CUSP_AT_START
+      ? -1 + 2 * Math.sqrt(sigma)
+      : kind === CUSP_AT_END
+        ? 1 - 2 * Math.sqrt(1 - sigma)
+        : 2 * sigma - 1;
+  for (let iteration = 0; iteration < 60; iteration++) {
+    const f = horner(cells, o + 16, DEGREE, t) - target;
+    if (f < 0) lo = t;
+    else hi = t;
+    const slope = horner(cells, o + 26, DEGREE - 1, t);
+    let next = t - f / slope;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const step = Math.abs(next - t);
+    t = next;
+    if (step <= PARAMETER_TOLERANCE) break;
+  }
+  return t;
+}
