@@ -38,13 +38,13 @@ export function monotoneKeys(keys: readonly DistanceTimeKey[]): ResolvedKey[] {
   }
   secants.forEach((secant, k) => {
     if (secant === 0) return;
-    const alpha = slopes[k]! / secant;
-    const beta = slopes[k + 1]! / secant;
-    const radiusSquared = alpha * alpha + beta * beta;
-    if (radiusSquared > 9) {
-      const tau = 3 / Math.sqrt(radiusSquared);
-      slopes[k] = tau * alpha * secant;
-      slopes[k + 1] = tau * beta * secant;
+    // α² + β² > 9 and the scaling by τ, written without dividing by δ (which may be denormal):
+    // mₖ² + mₖ₊₁² > 9δ², then mₖ ← 3|δ| mₖ / √(mₖ² + mₖ₊₁²), likewise mₖ₊₁.
+    const norm = Math.hypot(slopes[k]!, slopes[k + 1]!);
+    const limit = 3 * Math.abs(secant);
+    if (norm > limit) {
+      slopes[k] = (limit * slopes[k]!) / norm;
+      slopes[k + 1] = (limit * slopes[k + 1]!) / norm;
     }
   });
   return keys.map((key, i) => ({ t: key.t, s: key.s, v: slopes[i]!, a: null }));

@@ -1,0 +1,58 @@
+import { describe, expect, it } from 'vitest';
+import { cssCubicBezier } from '../../../src/core/speed/css-cubic-bezier';
+import { fitCssCubicBezier } from '../../../src/core/speed/css-fit';
+import { easeParabolic } from '../../../src/core/speed/ease-parabolic';
+import { easeSine } from '../../../src/core/speed/ease-sine';
+import { constantSpeed } from '../../../src/core/speed/constant-speed';
+import { generalDistanceTime } from '../../../src/core/speed/general-distance-time';
+
+describe('fitCssCubicBezier', () => {
+  it('recovers a CSS curve from its own distance–time function', () => {
+    const fit = fitCssCubicBezier(cssCubicBezier(0.3, 0.2, 0.6, 0.9));
+    expect(fit.rmsError).toBeLessThan(1e-9);
+    expect(fit.points.x1).toBeCloseTo(0.3, 5);
+    expect(fit.points.y1).toBeCloseTo(0.2, 5);
+    expect(fit.points.x2).toBeCloseTo(0.6, 5);
+    expect(fit.points.y2).toBeCloseTo(0.9, 5);
+  });
+
+  it('exports constant speed as linear', () => {
+    const fit = fitCssCubicBezier(constantSpeed);
+    expect(fit.maxError).toBeLessThan(1e-12);
+  });
+
+  it('exports a cubic polynomial ease exactly (the Hermite start is already the answer)', () => {
+    const smoothstep = generalDistanceTime([
+      { t: 0, s: 0, v: 0 },
+      { t: 1, s: 1, v: 0 },
+    ]);
+    const fit = fitCssCubicBezier(smoothstep);
+    expect(fit.maxError).toBeLessThan(1e-12);
+    expect(fit.points.x1).toBeCloseTo(1 / 3, 10);
+    expect(fit.points.y1).toBeCloseTo(0, 10);
+  });
+
+  it('approximates the sine ease and the lecture’s parabolic ease closely', () => {
+    const sine = fitCssCubicBezier(easeSine);
+    expect(sine.maxError).toBeLessThan(0.01);
+    const parabolic = fitCssCubicBezier(easeParabolic(20 / 60, 35 / 60));
+    expect(parabolic.maxError).toBeLessThan(0.03);
+    for (const fit of [sine, parabolic]) {
+      expect(fit.points.x1).toBeGreaterThanOrEqual(0);
+      expect(fit.points.x1).toBeLessThanOrEqual(1);
+      expect(fit.points.x2).toBeGreaterThanOrEqual(0);
+      expect(fit.points.x2).toBeLessThanOrEqual(1);
+    }
+  });
+
+  it('is no worse than any keyword start on the sine ease (least squares beats its starts)', () => {
+    const fit = fitCssCubicBezier(easeSine);
+    const easeInOut = cssCubicBezier(0.42, 0, 0.58, 1);
+    let keywordSquares = 0;
+    for (let j = 0; j < 100; j++) {
+      const t = (j + 0.5) / 100;
+      keywordSquares += (easeInOut.position(t) - easeSine.position(t)) ** 2;
+    }
+    expect(fit.rmsError).toBeLessThanOrEqual(Math.sqrt(keywordSquares / 100));
+  });
+});
