@@ -49,7 +49,7 @@ describe('validateScene', () => {
   });
 
   it('names the coordinate that is not a finite number', () => {
-    const points = [...base.curves[0]!.points];
+    const points: unknown[] = [...base.curves[0]!.points];
     points[3] = [1, Infinity, 0];
     expect(firstMessage(withCurve({ points }))).toBe(
       'curves[0].points[3][1] must be a finite number',
