@@ -29,7 +29,7 @@ import { alignForPathUnchecked, type PathOptions } from './shortest-path';
  *   needed for inputs that are not unit, so it is not done (tests measure the norm).
  * - 180° rotations (θ = π/2 on S³) are ordinary. Near the antipode (sin θ < SLERP_SMALL_ANGLE,
  *   only on the long path) the arc is written cos(uθ)·q₁ + sin(uθ)·p with p the unit direction of
- *   q₂′ + q₁ orthogonal to q₁. For q₂′ = −q₁ exactly (the long path between equal rotations: a full
+ *   q₁ + q₂′ orthogonal to q₁. For q₂′ = −q₁ exactly (the long path between equal rotations: a full
  *   turn) every great circle through q₁ qualifies; the full turn about q₁'s own x axis is taken,
  *   p = q₁·[0, 1, 0, 0].
  *
@@ -60,7 +60,7 @@ export function slerpArc(q1: Quaternion, q2: Quaternion, u: number): Quaternion 
   const theta = 2 * Math.atan2(difference, sum);
   if (theta < SLERP_SMALL_ANGLE) return nlerpUnchecked(q1, q2, u);
   const sinTheta = (difference * sum) / 2;
-  if (sinTheta < SLERP_SMALL_ANGLE) return antipodalArc(q1, q2, u, theta, sum);
+  if (sinTheta < SLERP_SMALL_ANGLE) return antipodalArc(q1, q2, u, theta);
   const a = Math.sin((1 - u) * theta) / sinTheta;
   const b = Math.sin(u * theta) / sinTheta;
   return [
@@ -104,21 +104,12 @@ function chordLength(q1: Quaternion, q2: Quaternion, sign: 1 | -1): number {
 }
 
 /** The arc cos(uθ)·q₁ + sin(uθ)·p near the antipode; see `slerp`. */
-function antipodalArc(
-  q1: Quaternion,
-  q2: Quaternion,
-  u: number,
-  theta: number,
-  sum: number,
-): Quaternion {
-  // q₂ − cos θ·q₁ = (q₁ + q₂) − (1 + cos θ)·q₁ with 1 + cos θ = |q₁ + q₂|²/2, free of cancellation.
-  const k = (sum * sum) / 2;
-  let p: Quaternion = [
-    q1[0] + q2[0] - k * q1[0],
-    q1[1] + q2[1] - k * q1[1],
-    q1[2] + q2[2] - k * q1[2],
-    q1[3] + q2[3] - k * q1[3],
-  ];
+function antipodalArc(q1: Quaternion, q2: Quaternion, u: number, theta: number): Quaternion {
+  // q₂ − cos θ·q₁ = h − (q₁·h)·q₁ with h = q₁ + q₂ (computed exactly when q₂ ≈ −q₁): Gram–Schmidt
+  // on the short vector h, free of the cancellation in q₂ − cos θ·q₁.
+  const h: Quaternion = [q1[0] + q2[0], q1[1] + q2[1], q1[2] + q2[2], q1[3] + q2[3]];
+  const k = q1[0] * h[0] + q1[1] * h[1] + q1[2] * h[2] + q1[3] * h[3];
+  let p: Quaternion = [h[0] - k * q1[0], h[1] - k * q1[1], h[2] - k * q1[2], h[3] - k * q1[3]];
   let length = Math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
   if (length === 0) {
     p = multiplyUnchecked(q1, [0, 1, 0, 0]);
