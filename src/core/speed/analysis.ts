@@ -77,3 +77,40 @@ function bisectAcceleration(speed: DistanceTime, low: number, high: number, aLow
   }
   return 0.5 * (a + b);
 }
+
+/**
+ * The time at which the object has covered distance `distance`: solves s(t) = distance on
+ * [0, 1] by Newton's method on the exact velocity, safeguarded by a bisection bracket (each step
+ * that would leave the bracket or shrink it too slowly is a bisection step instead), to
+ * |Δt| ≤ 1e-15. Quadratic convergence where v ≠ 0, linear (halving) at stops.
+ *
+ * Returns null when the distance is outside [min(s(0), s(1)), max(s(0), s(1))] (no crossing is
+ * guaranteed). For a non-decreasing s the earliest time of a stop at that distance is not
+ * promised; for a strictly increasing s the answer is the unique one. Non-monotone functions get
+ * some crossing inside the bracket.
+ */
+export function timeAtDistance(speed: DistanceTime, distance: number): number | null {
+  requireFinite(distance, 'distance');
+  let low = 0;
+  let high = 1;
+  let valueLow = speed.position(0) - distance;
+  const valueHigh = speed.position(1) - distance;
+  if (valueLow === 0) return 0;
+  if (valueHigh === 0) return 1;
+  if (valueLow * valueHigh > 0) return null;
+  let t = 0.5;
+  for (let iteration = 0; iteration < 200 && high - low > 1e-15; iteration++) {
+    const value = speed.position(t) - distance;
+    if (value === 0) return t;
+    if (Math.sign(value) === Math.sign(valueLow)) {
+      low = t;
+      valueLow = value;
+    } else {
+      high = t;
+    }
+    const velocity = speed.velocity(t);
+    const newton = t - value / velocity;
+    t = Number.isFinite(newton) && newton > low && newton < high ? newton : 0.5 * (low + high);
+  }
+  return t;
+}

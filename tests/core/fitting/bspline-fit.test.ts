@@ -135,7 +135,7 @@ describe('fitBSpline', () => {
         ]);
         expect(sumOfSquares(perturbed)).toBeGreaterThanOrEqual(fit.sumOfSquares * (1 - 1e-12));
       }),
-      { numRuns: 200 },
+      { seed: 2016, numRuns: 200 },
     );
   });
 

@@ -4,6 +4,7 @@ import {
   maximumSpeed,
   sampleAtFrames,
   speedExtremes,
+  timeAtDistance,
 } from '../../../src/core/speed/analysis';
 import { easeParabolic } from '../../../src/core/speed/ease-parabolic';
 import { easeSine } from '../../../src/core/speed/ease-sine';
@@ -47,5 +48,23 @@ describe('speed analysis', () => {
     expect(curve.acceleration(extremes.timeOfMinimum)).toBeCloseTo(0, 8);
     expect(isMonotone(curve)).toBe(false);
     expect(isMonotone(easeSine)).toBe(true);
+  });
+});
+
+describe('timeAtDistance', () => {
+  it('inverts the sine ease in closed form: t = arccos(1 − 2s)/π', () => {
+    for (const s of [0, 0.1, 0.5, 0.9, 1]) {
+      expect(timeAtDistance(easeSine, s)!).toBeCloseTo(Math.acos(1 - 2 * s) / Math.PI, 12);
+    }
+  });
+
+  it('finds frame 20 of the lecture example at the end of its acceleration', () => {
+    const ease = easeParabolic(20 / 60, 35 / 60);
+    expect(timeAtDistance(ease, ease.position(20 / 60))! * 60).toBeCloseTo(20, 11);
+  });
+
+  it('returns null for a distance the motion never reaches', () => {
+    expect(timeAtDistance(easeSine, 1.2)).toBeNull();
+    expect(timeAtDistance(easeSine, -0.1)).toBeNull();
   });
 });

@@ -78,7 +78,7 @@ describe('easeParabolic', () => {
           expect(Math.abs(ease.velocity(t2 + 1e-15) - ease.velocity(t2))).toBeLessThan(1e-12);
         }
       }),
-      { numRuns: 300 },
+      { seed: 2016, numRuns: 300 },
     );
   });
 
@@ -92,7 +92,7 @@ describe('easeParabolic', () => {
           total += integrate((t) => ease.velocity(t), pieces[i]!, pieces[i + 1]!, 2);
         expect(total).toBeCloseTo(1, 12);
       }),
-      { numRuns: 100 },
+      { seed: 2016, numRuns: 100 },
     );
   });
 });

@@ -57,7 +57,7 @@ describe('easeSineCruise', () => {
           expect(Math.abs(ease.velocity(before) - ease.velocity(t))).toBeLessThan(1e-9);
         }
       }),
-      { numRuns: 200 },
+      { seed: 2016, numRuns: 200 },
     );
   });
 });

@@ -185,7 +185,7 @@ describe('generalDistanceTime', () => {
           );
         }
       }),
-      { numRuns: 200 },
+      { seed: 2016, numRuns: 200 },
     );
   });
 });

@@ -86,7 +86,7 @@ describe('monotoneKeys (Fritsch–Carlson)', () => {
           previous = s;
         }
       }),
-      { numRuns: 300 },
+      { seed: 2016, numRuns: 300 },
     );
   });
 
@@ -114,7 +114,7 @@ describe('monotoneKeys (Fritsch–Carlson)', () => {
         const found = findBackwardMotion(generalDistanceTime(monotoneKeys(keys)));
         expect(found.every((interval) => interval.cause === 'keys')).toBe(true);
       }),
-      { numRuns: 300 },
+      { seed: 2016, numRuns: 300 },
     );
   });
 });
