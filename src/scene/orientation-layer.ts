@@ -11,8 +11,8 @@
  *   frame steps so constant speed is seen as even spacing (orientation-ball.ts).
  *
  * The ghosts are shown when the object's ghosts toggle is on and it has keys; the two pictures
- * whenever the object is keyed or the ghosts are on, beside the scene's curves (to the +x side of
- * their bounding box), at a size proportional to the scene. Paths are recomputed only when the
+ * whenever the object is keyed or the ghosts are on, next to each other beside the scene's curves
+ * (behind a flat curve, above an upright one), at a size proportional to the scene. Paths are recomputed only when the
  * scene value changes; a frame change moves the ghosts and current markers only.
  */
 import { Group, Quaternion as ThreeQuaternion, Vector3, type PerspectiveCamera } from 'three';
@@ -157,19 +157,24 @@ export function createOrientationLayer(): OrientationLayer {
       min.fill(0);
       max.fill(0);
     }
-    const extent = Math.hypot(max[0]! - min[0]!, max[1]! - min[1]!, max[2]! - min[2]!);
-    const radius = Math.min(3, Math.max(0.6, 0.12 * extent));
-    const centreY = Math.max((min[1]! + max[1]!) / 2, 0) + 1.2 * radius;
-    const centreZ = (min[2]! + max[2]!) / 2;
-    sphere.group.position.set(max[0]! + 2 * radius, centreY, centreZ);
-    sphere.group.scale.setScalar(radius);
+    const size = [max[0]! - min[0]!, max[1]! - min[1]!, max[2]! - min[2]!] as const;
+    const extent = Math.hypot(...size);
+    const radius = Math.min(2.5, Math.max(0.5, 0.1 * extent));
     const ballRadius = 1.15 * radius;
-    ball.group.position.set(max[0]! + 4.8 * radius, centreY, centreZ);
+    const centreX = (min[0]! + max[0]!) / 2;
+    // A flat (ground) curve: the pictures stand behind it (−z), above the ground, side by side;
+    // a curve drawn upright: they float above it. Either way they do not cover the path.
+    const flat = size[1] <= 0.5 * Math.max(size[0], size[2]);
+    const y = flat ? Math.max(min[1]!, 0) + 1.3 * ballRadius : max[1]! + 1.6 * ballRadius;
+    const z = flat ? min[2]! - 1.6 * ballRadius : (min[2]! + max[2]!) / 2;
+    sphere.group.position.set(centreX - 1.4 * ballRadius, y, z);
+    sphere.group.scale.setScalar(radius);
+    ball.group.position.set(centreX + 1.4 * ballRadius, y, z);
     ball.group.scale.setScalar(ballRadius / (2 * Math.PI));
-    sphereLabel.setHeight(0.2 * radius);
-    sphereLabel.sprite.position.set(sphere.group.position.x, centreY + 1.45 * radius, centreZ);
-    ballLabel.setHeight(0.2 * radius);
-    ballLabel.sprite.position.set(ball.group.position.x, centreY + 1.6 * ballRadius, centreZ);
+    sphereLabel.setHeight(0.16 * radius);
+    sphereLabel.sprite.position.set(sphere.group.position.x, y + 1.35 * radius, z);
+    ballLabel.setHeight(0.16 * radius);
+    ballLabel.sprite.position.set(ball.group.position.x, y + 1.3 * ballRadius, z);
   };
 
   const placeGhosts = (unit: number): void => {
@@ -224,6 +229,8 @@ export function createOrientationLayer(): OrientationLayer {
       objectId = target.id;
 
       const at = timelinePosition(next.timeline, frame);
+      // The frame the views show, next to them (end-to-end tests read it with the ghosts).
+      object.userData.frame = at;
       const evaluated = evaluateObject(next, target, at);
       position = evaluated.position;
       const current = keyed

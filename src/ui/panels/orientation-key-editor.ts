@@ -40,7 +40,8 @@ const numberField = (label: string, name: string): HTMLInputElement => {
   input.setAttribute('aria-label', label);
   input.autocomplete = 'off';
   input.style.minWidth = '0';
-  input.style.flex = '0 0 5.5em';
+  input.style.width = '4.8em';
+  input.style.flex = '0 0 auto';
   return input;
 };
 
@@ -70,7 +71,7 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   // Frame.
   const frameInput = numberField('Key frame', 'frame');
   const frameForm = element('form', '', 'ml-row');
-  frameForm.append(labelled('Frame ', frameInput), submit('Move key'));
+  frameForm.append(element('strong', 'Frame'), frameInput, submit('Move key'));
   frameForm.addEventListener('submit', (event) => {
     event.preventDefault();
     if (!key) return;
@@ -99,9 +100,9 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   );
   const eulerForm = element('form', '', 'ml-row');
   eulerForm.append(
-    labelled('Euler order ', orderSelect),
+    element('strong', 'Euler angles (°)'),
+    labelled('order ', orderSelect),
     ...eulerInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
-    element('span', '°'),
     submit('Set Euler angles'),
   );
   eulerForm.addEventListener('submit', (event) => {
@@ -128,10 +129,9 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   const angleInput = numberField('Angle (degrees)', 'angle');
   const axisForm = element('form', '', 'ml-row');
   axisForm.append(
-    element('span', 'Axis'),
+    element('strong', 'Axis–angle'),
     ...axisInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
-    labelled('angle ', angleInput),
-    element('span', '°'),
+    labelled('angle (°) ', angleInput),
     submit('Set axis–angle'),
   );
   axisForm.addEventListener('submit', (event) => {

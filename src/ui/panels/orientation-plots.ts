@@ -67,6 +67,14 @@ export interface OrientationPlots {
   dispose(): void;
 }
 
+const LINE_STYLES: Readonly<Record<OrientationMethod, Partial<PlotSeries>>> = {
+  lerp: { width: 3 },
+  nlerp: { dash: [6, 4] },
+  slerp: { width: 3 },
+  squad: { dash: [6, 4] },
+  bezier: { dash: [2, 4] },
+};
+
 const zip = (xs: readonly number[], ys: readonly number[]): PlotPoint[] =>
   xs.map((x, i) => [x, ys[i]!] as const);
 
@@ -110,8 +118,9 @@ export function createOrientationPlots(container: HTMLElement): OrientationPlots
           label: METHOD_LABELS[method],
           color: METHOD_COLORS[method],
           points: zip(curves.frames, values.get(method)!),
-          // nlerp and lerp coincide in angle: lerp is dashed so both stay visible.
-          ...(method === 'lerp' ? { dash: [5, 4] } : {}),
+          // Coinciding series stay visible: nlerp draws over lerp (same rotation), squad and
+          // Bézier over slerp (the same arc for two keys), so those on top are dashed.
+          ...LINE_STYLES[method],
         }));
       angle.setSeries(series(curves.angles));
       speed.setSeries(series(curves.speeds));

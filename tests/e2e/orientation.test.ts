@@ -1,0 +1,154 @@
+// Issue 5, "Browser tests", as a new user would in the production build: key two orientations
+// 170° apart in the Orientation tab, play, and see the slerp ghost turn at constant speed while
+// the lerp ghost does not; flip to the long path and see it turn the other way; share the link
+// and get the same keys back in a fresh page.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright';
+import { launch, openApp, pauseAt, sceneOf, uncaughtErrors, type LabWindow } from './browser';
+
+const FRAMES = 120;
+const ANGLE = 170;
+
+let browser: Browser;
+let page: Page;
+
+beforeAll(async () => {
+  browser = await launch();
+  page = await openApp(browser, '', { width: 1280, height: 860 });
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+interface GhostSample {
+  readonly frame: number;
+  /** Signed angle about +Y of each ghost, degrees. */
+  readonly lerp: number;
+  readonly nlerp: number;
+  readonly slerp: number;
+  /** The lerp ghost's scale over the slerp ghost's: |q|² of lerp. */
+  readonly lerpScale: number;
+}
+
+/** The ghosts as drawn now, with the frame the orientation layer drew them at. */
+function readGhosts(target: Page): Promise<GhostSample | null> {
+  return target.evaluate(() => {
+    const root = (window as unknown as LabWindow).__motionLab.viewport.root;
+    const layer = root.getObjectByName('orientation-layer');
+    const ghost = (method: string) => root.getObjectByName(`orientation-ghost-${method}`);
+    const slerp = ghost('slerp');
+    if (!layer || !slerp || !slerp.visible || !slerp.parent?.visible) return null;
+    const about = (method: string): number => {
+      const q = ghost(method)!.quaternion;
+      return (2 * Math.atan2(q.y, q.w) * 180) / Math.PI;
+    };
+    return {
+      frame: layer.userData.frame as number,
+      lerp: about('lerp'),
+      nlerp: about('nlerp'),
+      slerp: about('slerp'),
+      lerpScale: ghost('lerp')!.scale.x / slerp.scale.x,
+    };
+  });
+}
+
+/** Sets the selected key by axis–angle through the panel's fields. */
+async function setAxisAngle(axis: readonly number[], angle: number): Promise<void> {
+  for (const [i, name] of ['x', 'y', 'z'].entries())
+    await page.getByLabel(`Axis ${name}`, { exact: true }).fill(String(axis[i]));
+  await page.getByLabel('Angle (degrees)', { exact: true }).fill(String(angle));
+  await page.getByRole('button', { name: 'Set axis–angle' }).click();
+}
+
+const chordAngle = (u: number): number => {
+  const half = (ANGLE * Math.PI) / 360;
+  return (2 * Math.atan2(u * Math.sin(half), 1 - u + u * Math.cos(half)) * 180) / Math.PI;
+};
+
+describe('orientation keys in the app', () => {
+  it('keys two orientations 170° apart with the panel', async () => {
+    await page.getByRole('tab', { name: 'Orientation' }).click();
+    await pauseAt(page, 0);
+    await page.getByRole('button', { name: 'Add key at current frame' }).click();
+    await setAxisAngle([0, 1, 0], 0);
+    await pauseAt(page, FRAMES);
+    await page.getByRole('button', { name: 'Add key at current frame' }).click();
+    await setAxisAngle([0, 1, 0], ANGLE);
+    await page.getByLabel('Show lerp, nlerp and slerp ghosts').check();
+
+    const orientation = (await sceneOf(page)).objects[0]!.orientation;
+    expect(orientation.mode).toBe('keys');
+    expect(orientation.ghosts).toBe(true);
+    expect(orientation.keys.map((k) => k.frame)).toEqual([0, FRAMES]);
+    expect(orientation.keys[0]!.q).toEqual([1, 0, 0, 0]);
+    const half = (ANGLE * Math.PI) / 360;
+    [Math.cos(half), 0, Math.sin(half), 0].forEach((c, i) =>
+      expect(orientation.keys[1]!.q[i]).toBeCloseTo(c, 14),
+    );
+    await expect.poll(() => page.locator('.orientation-keys li').count()).toBe(2);
+  });
+
+  it('plays: the slerp ghost turns at constant speed, the lerp ghost does not', async () => {
+    await pauseAt(page, 0);
+    await page.getByRole('button', { name: 'Play (Space)' }).click();
+    const samples: GhostSample[] = [];
+    const deadline = Date.now() + 6000;
+    while (samples.length < 12 && Date.now() < deadline) {
+      await page.waitForTimeout(150);
+      const sample = await readGhosts(page);
+      if (sample && sample.frame > 0 && sample.frame < FRAMES) samples.push(sample);
+    }
+    await page.evaluate(() => (window as unknown as LabWindow).__motionLab.playback.pause());
+    expect(samples.length).toBeGreaterThanOrEqual(6);
+    const frames = samples.map((s) => s.frame);
+    expect(new Set(frames).size).toBeGreaterThanOrEqual(4);
+    // slerp: 170° · f / 120 at every frame drawn, i.e. equal angle increments per frame.
+    for (const s of samples) expect(s.slerp).toBeCloseTo((ANGLE * s.frame) / FRAMES, 6);
+    const rates = samples
+      .slice(1)
+      .map((s, i) => (s.slerp - samples[i]!.slerp) / (s.frame - samples[i]!.frame));
+    for (const rate of rates.filter(Number.isFinite)) expect(rate).toBeCloseTo(ANGLE / FRAMES, 6);
+    // lerp: the chord's angle, off the constant-speed line by up to 6.7° (at a quarter).
+    for (const s of samples) expect(s.lerp).toBeCloseTo(chordAngle(s.frame / FRAMES), 6);
+    const worst = Math.max(...samples.map((s) => Math.abs(s.lerp - (ANGLE * s.frame) / FRAMES)));
+    expect(worst).toBeGreaterThan(1);
+    // And it shrinks off the unit sphere: |q|² < 1 between the keys.
+    for (const s of samples) expect(s.lerpScale).toBeLessThan(1);
+  });
+
+  it('the long path turns the other way round', async () => {
+    await pauseAt(page, 30);
+    const short = await readGhosts(page);
+    expect(short!.slerp).toBeCloseTo(ANGLE / 4, 6);
+    await page.getByLabel('Take the long way round (q₂ → −q₂)').check();
+    await expect.poll(async () => (await readGhosts(page))!.slerp).toBeLessThan(0);
+    const long = await readGhosts(page);
+    // 190° the other way: −47.5° at a quarter of the way.
+    expect(long!.slerp).toBeCloseTo(-(360 - ANGLE) / 4, 6);
+    await pauseAt(page, 60);
+    const later = await readGhosts(page);
+    expect(later!.slerp).toBeLessThan(long!.slerp);
+    expect((await sceneOf(page)).objects[0]!.orientation.longPath).toBe(true);
+  });
+
+  it('shares the link: a fresh page opens with the same keys', async () => {
+    await pauseAt(page, 45);
+    const before = (await sceneOf(page)).objects[0]!.orientation;
+    const link = await page.evaluate(() =>
+      (window as unknown as LabWindow).__motionLab.sharing.link(),
+    );
+    const fresh = await openApp(browser, new URL(link).hash);
+    try {
+      const after = (await sceneOf(fresh)).objects[0]!.orientation;
+      expect(after).toEqual(before);
+      await fresh.getByRole('tab', { name: 'Orientation' }).click();
+      await expect.poll(() => fresh.locator('.orientation-keys li').count()).toBe(2);
+      await pauseAt(fresh, 30);
+      expect((await readGhosts(fresh))!.slerp).toBeCloseTo(-(360 - ANGLE) / 4, 6);
+      expect(uncaughtErrors(fresh)).toEqual([]);
+    } finally {
+      await fresh.close();
+    }
+    expect(uncaughtErrors(page)).toEqual([]);
+  });
+});
