@@ -20,7 +20,7 @@
  */
 import { requireFinite } from '../errors';
 import { CSS_BEZIER_BROWSER_EPSILON, CSS_BEZIER_EXACT_EPSILON } from '../tolerance';
-import type { DistanceTime } from './distance-time';
+import { checkedTime, type DistanceTime } from './distance-time';
 
 export interface CubicBezierPoints {
   readonly x1: number;
@@ -122,8 +122,7 @@ export function cssCubicBezier(x1: number, y1: number, x2: number, y2: number): 
   };
 
   const parameterAt = (time: number): number => {
-    requireFinite(time, 't');
-    const t = time < 0 ? 0 : time > 1 ? 1 : time;
+    const t = checkedTime(time);
     if (t === 0) return 0;
     if (t === 1) return 1;
     return solveParameter(t, CSS_BEZIER_EXACT_EPSILON);

@@ -90,7 +90,7 @@ function residualsAndJacobian(
     const dx = 3 * w * w * x1 + 6 * u * w * (x2 - x1) + 3 * u * u * (1 - x2);
     const dy = 3 * w * w * y1 + 6 * u * w * (y2 - y1) + 3 * u * u * (1 - y2);
     // x′ vanishes only at a vertical tangent; there the x-derivatives are dropped (set to 0).
-    const slope = dx > 1e-12 ? dy / dx : 0;
+    const slope = dx > 0 ? dy / dx : 0;
     const residual = y - targets[j]!;
     residuals.push(residual);
     jacobian.push([-slope * b1, b1, -slope * b2, b2]);

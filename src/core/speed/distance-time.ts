@@ -14,7 +14,7 @@ import { requireFinite } from '../errors';
 export interface DistanceTime {
   /** A short name of the function, for display ("parabolic ease", "CSS cubic-bezier"). */
   readonly kind: string;
-  /** s(t), t ∈ [0, 1]; times outside are clamped to the domain. */
+  /** s(t), t ∈ [0, 1]; times outside are clamped to the domain, NaN raises RangeError. */
   position(t: number): number;
   /** v(t) = ds/dt, exact. */
   velocity(t: number): number;
@@ -29,6 +29,15 @@ export interface DistanceTime {
 
 /** Clamp a time to the unit domain. NaN stays NaN: the public boundary rejects it first. */
 export const clampTime = (t: number): number => (t < 0 ? 0 : t > 1 ? 1 : t);
+
+/**
+ * The public boundary of every `position`, `velocity` and `acceleration`: NaN raises RangeError,
+ * any other time (±Infinity included) is clamped to [0, 1], as curves treat u.
+ */
+export function checkedTime(t: number): number {
+  if (t !== t) throw new RangeError('time t must be a number, got NaN');
+  return t < 0 ? 0 : t > 1 ? 1 : t;
+}
 
 /**
  * Check the split times of a three-phase ease (ease-in until t₁, cruise until t₂, ease-out until

@@ -25,7 +25,7 @@
  * Domain: 0 ≤ t₁ ≤ t₂ ≤ 1; t₁ = 0 or t₂ = 1 drop a phase (the speed then jumps at the start or
  * end); t₁ = 0, t₂ = 1 is constant speed. t is clamped to [0, 1]. Exact: polynomial pieces.
  */
-import { clampTime, requireSplitTimes, type DistanceTime } from './distance-time';
+import { checkedTime, requireSplitTimes, type DistanceTime } from './distance-time';
 
 export interface ParabolicEase extends DistanceTime {
   readonly t1: number;
@@ -56,7 +56,7 @@ export function easeParabolic(t1: number, t2: number): ParabolicEase {
     decelerationRate,
     breakpoints: [...new Set([0, t1, t2, 1])],
     position(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           // Written with t/t₁ so a denormal t₁ cannot make 0·∞ at t = 0.
@@ -70,7 +70,7 @@ export function easeParabolic(t1: number, t2: number): ParabolicEase {
       }
     },
     velocity(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           return cruiseSpeed * (t / t1);
@@ -81,7 +81,7 @@ export function easeParabolic(t1: number, t2: number): ParabolicEase {
       }
     },
     acceleration(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           return accelerationRate;

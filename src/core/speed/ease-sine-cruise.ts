@@ -18,7 +18,7 @@
  * Domain: 0 ≤ t₁ ≤ t₂ ≤ 1 (t₁ = 0 or t₂ = 1 drop a phase; t₁ = t₂ = ½ is the plain sine ease;
  * t₁ = 0, t₂ = 1 is constant speed). t is clamped to [0, 1]. Exact to round-off.
  */
-import { clampTime, requireSplitTimes, type DistanceTime } from './distance-time';
+import { checkedTime, requireSplitTimes, type DistanceTime } from './distance-time';
 
 export interface SineCruiseEase extends DistanceTime {
   readonly t1: number;
@@ -42,7 +42,7 @@ export function easeSineCruise(t1: number, t2: number): SineCruiseEase {
     cruiseSpeed,
     breakpoints: [...new Set([0, t1, t2, 1])],
     position(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           return ((t1 / halfPi) * (1 - Math.cos((halfPi * t) / t1))) / distance;
@@ -58,7 +58,7 @@ export function easeSineCruise(t1: number, t2: number): SineCruiseEase {
       }
     },
     velocity(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           return Math.sin((halfPi * t) / t1) / distance;
@@ -69,7 +69,7 @@ export function easeSineCruise(t1: number, t2: number): SineCruiseEase {
       }
     },
     acceleration(time) {
-      const t = clampTime(time);
+      const t = checkedTime(time);
       switch (phase(t)) {
         case 0:
           return ((halfPi / t1) * Math.cos((halfPi * t) / t1)) / distance;

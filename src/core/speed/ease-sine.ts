@@ -8,12 +8,12 @@
  * t ∈ [0, 1] (clamped). Starts and ends at rest, peak speed π/2 at t = ½. Exact to round-off
  * (≈1e-16); the second form is used because it has no cancellation near t = 0.
  */
-import { clampTime, type DistanceTime } from './distance-time';
+import { checkedTime, type DistanceTime } from './distance-time';
 
 export const easeSine: DistanceTime = {
   kind: 'sine ease',
-  position: (t) => 0.5 * (1 - Math.cos(Math.PI * clampTime(t))),
-  velocity: (t) => 0.5 * Math.PI * Math.sin(Math.PI * clampTime(t)),
-  acceleration: (t) => 0.5 * Math.PI * Math.PI * Math.cos(Math.PI * clampTime(t)),
+  position: (t) => 0.5 * (1 - Math.cos(Math.PI * checkedTime(t))),
+  velocity: (t) => 0.5 * Math.PI * Math.sin(Math.PI * checkedTime(t)),
+  acceleration: (t) => 0.5 * Math.PI * Math.PI * Math.cos(Math.PI * checkedTime(t)),
   breakpoints: [0, 1],
 };

@@ -16,9 +16,8 @@
  *
  * Domain: keys sorted by strictly increasing tᵢ (at least two), all numbers finite. Times are
  * normally in [0, 1]; outside [t₀, tₙ] the object waits at its first or last key (s held,
- * v = a = 0). Evaluation is exact to round-off (a few ulps of the polynomial's coefficients).
+ * v = a = 0); t = NaN raises RangeError. Evaluation is exact to round-off (a few ulps of the polynomial's coefficients).
  */
-import { requireFinite } from '../errors';
 import type { DistanceTime } from './distance-time';
 import { derivativePolynomial, evaluatePolynomial, type Polynomial } from './polynomial';
 
@@ -181,7 +180,7 @@ function createFromPieces(
     return low;
   };
   const evaluate = (t: number, order: 0 | 1 | 2): number => {
-    requireFinite(t, 't');
+    if (t !== t) throw new RangeError('time t must be a number, got NaN');
     const index = locate(t);
     if (index < 0) return order === 0 ? first.s : 0;
     if (index >= pieces.length) return order === 0 ? last.s : 0;

@@ -41,9 +41,17 @@ describe.each(eases)('%s', (_name, ease) => {
     expect(ease.position(1)).toBeCloseTo(1, 15);
   });
 
-  it('clamps times outside [0, 1]', () => {
+  it('clamps times outside [0, 1], infinite ones included', () => {
     expect(ease.position(-0.5)).toBe(ease.position(0));
     expect(ease.position(1.5)).toBe(ease.position(1));
+    expect(ease.position(-Infinity)).toBe(ease.position(0));
+    expect(ease.velocity(Infinity)).toBe(ease.velocity(1));
+  });
+
+  it('raises RangeError for t = NaN in position, velocity and acceleration', () => {
+    expect(() => ease.position(NaN)).toThrow(RangeError);
+    expect(() => ease.velocity(NaN)).toThrow(RangeError);
+    expect(() => ease.acceleration(NaN)).toThrow(RangeError);
   });
 
   it('has breakpoints sorted from 0 to 1', () => {
