@@ -91,11 +91,11 @@ export function createRotationVectorBall(): RotationVectorBall {
   pathLine.name = 'orientation-s3-path';
   pathLine.geometry.setAttribute('position', new BufferAttribute(new Float32Array(0), 3));
   const dotMaterial = own(new MeshBasicMaterial({ color: 0x0072b2 }));
-  const dots = own(new InstancedMesh(own(new SphereGeometry(0.07, 8, 6)), dotMaterial, MAX_DOTS));
+  const dots = own(new InstancedMesh(own(new SphereGeometry(0.1, 8, 6)), dotMaterial, MAX_DOTS));
   dots.count = 0;
   const keyDots = own(
     new InstancedMesh(
-      own(new SphereGeometry(0.16, 12, 8)),
+      own(new SphereGeometry(0.24, 12, 8)),
       own(new MeshBasicMaterial({ color: 0x1d2733 })),
       MAX_DOTS,
     ),
@@ -103,7 +103,7 @@ export function createRotationVectorBall(): RotationVectorBall {
   keyDots.count = 0;
   group.add(pathLine, dots, keyDots);
 
-  const currentGeometry = own(new SphereGeometry(0.2, 16, 10));
+  const currentGeometry = own(new SphereGeometry(0.32, 16, 10));
   const current: Mesh[] = [];
 
   const fill = (mesh: InstancedMesh, points: readonly Vec3[]): void => {

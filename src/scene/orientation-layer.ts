@@ -56,9 +56,9 @@ const MAX_FRAME_DOTS = 120;
 const DEFAULT_UNIT = 0.05;
 
 const BALL_TEXT_KEYS =
-  'Quaternion path on S³: rotation vector θ·n of q₁⁻¹·q (q₁ = first key)\ninner sphere θ = 180°, outer sphere θ = 360° (q = −q₁)';
+  'Path on S³: rotation vector θ·n of q₁*·q\ninner sphere θ = 180°, outer θ = 360° (−q₁)';
 const BALL_TEXT_TANGENT =
-  'Quaternion path on S³: rotation vector θ·n of q(0)⁻¹·q\ninner sphere θ = 180°, outer sphere θ = 360°';
+  'Path on S³: rotation vector θ·n of q(0)*·q\ninner sphere θ = 180°, outer θ = 360°';
 
 export interface OrientationLayer extends CameraAwareLayer {
   /** The ghost of each method (tests read their world quaternions and scales). */
@@ -171,10 +171,10 @@ export function createOrientationLayer(): OrientationLayer {
     sphere.group.scale.setScalar(radius);
     ball.group.position.set(centreX + 1.4 * ballRadius, y, z);
     ball.group.scale.setScalar(ballRadius / (2 * Math.PI));
-    sphereLabel.setHeight(0.16 * radius);
-    sphereLabel.sprite.position.set(sphere.group.position.x, y + 1.35 * radius, z);
-    ballLabel.setHeight(0.16 * radius);
-    ballLabel.sprite.position.set(ball.group.position.x, y + 1.3 * ballRadius, z);
+    sphereLabel.setHeight(0.22 * radius);
+    sphereLabel.sprite.position.set(sphere.group.position.x, y + 1.45 * radius, z);
+    ballLabel.setHeight(0.22 * radius);
+    ballLabel.sprite.position.set(ball.group.position.x, y + 1.4 * ballRadius, z);
   };
 
   const placeGhosts = (unit: number): void => {
