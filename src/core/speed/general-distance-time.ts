@@ -187,10 +187,10 @@ function createFromPieces(
     const piece = pieces[index]!;
     const h = piece.end - piece.start;
     const u = (t - piece.start) / h;
-    // At a key the key's own s is returned, so the curve interpolates it exactly.
-    if (order === 0)
-      return u === 1 ? keys[index + 1]!.s : evaluatePolynomial(piece.coefficients, u);
-    if (order === 1) return evaluatePolynomial(velocityCoefficients[index]!, u) / h;
+    // At a key its own s and v are returned, so the curve meets its constraints exactly.
+    const key = u === 0 ? keys[index] : u === 1 ? keys[index + 1] : undefined;
+    if (order === 0) return key?.s ?? evaluatePolynomial(piece.coefficients, u);
+    if (order === 1) return key?.v ?? evaluatePolynomial(velocityCoefficients[index]!, u) / h;
     return evaluatePolynomial(accelerationCoefficients[index]!, u) / (h * h);
   };
   const breakpoints = [...new Set([0, ...keys.map((k) => k.t).filter((t) => t > 0 && t < 1), 1])];
