@@ -96,7 +96,7 @@ describe('squad', () => {
   });
 
   it('where there are only two keys, the reflected end neighbours make squad equal to slerp (constant speed)', () => {
-    const pair = [keys[0]!, keys[2]!];
+    const pair: [Quaternion, Quaternion] = [keys[0]!, keys[2]!];
     const controls = squadControls(pair, [0, 1]);
     expect(maxAbsDifference(controls.outgoing[0]!, pair[0])).toBeLessThan(1e-16);
     expect(maxAbsDifference(controls.incoming[1]!, pair[1])).toBeLessThan(1e-16);
