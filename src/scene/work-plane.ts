@@ -10,6 +10,9 @@ import type { WorkPlane } from '../sim/scene';
 
 const NORMALS: Record<WorkPlane, Vec3> = { xz: [0, 1, 0], xy: [0, 0, 1], yz: [1, 0, 0] };
 
+/** |cos| of the angle between ray and plane normal below which the ray counts as parallel. */
+const GRAZING_COSINE = 1e-3;
+
 const raycaster = new Raycaster();
 const hit = new Vector3();
 const projected = new Vector3();
@@ -38,10 +41,12 @@ export function cameraFacingPlane(camera: Camera, point: Vec3, out: Plane = new 
 /**
  * The point where the pointer's ray (at normalized device coordinates `ndc`) meets `plane`, or
  * null when the ray is parallel to the plane or meets it behind the camera (looking edge-on at
- * the work plane: there is no sensible point, so nothing is placed).
+ * the work plane, or within ~0.06° of it: there is no sensible point, so nothing is placed).
  */
 export function pointerOnPlane(camera: Camera, ndc: Vector2, plane: Plane): Vec3 | null {
   raycaster.setFromCamera(ndc, camera);
+  // A ray within ~0.06° of the plane meets it absurdly far away (or lies in it): no point.
+  if (Math.abs(plane.normal.dot(raycaster.ray.direction)) < GRAZING_COSINE) return null;
   const result = raycaster.ray.intersectPlane(plane, hit);
   if (result === null) return null;
   return [result.x, result.y, result.z];
