@@ -229,7 +229,10 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
 
   function render(): void {
     const scene = ctx.store.scene;
+    const previousId = object?.id ?? null;
     object = panelObject(scene, ctx.getSelection().objectId);
+    // Another object: its keys are other keys.
+    if ((object?.id ?? null) !== previousId) selectedFrame = null;
     empty.hidden = object !== null;
     body.hidden = object === null;
     if (!object) {

@@ -66,12 +66,12 @@ export const ORIENTATION_PRESETS: readonly OrientationPreset[] = [
     id: 'three-keys-chain-vs-squad',
     label: 'Three keys: chain vs squad',
     description:
-      'A chain of slerps turns sharply at the middle key (a jump in angular speed); squad rounds it off.',
+      'Two turns of 90° in unequal times: the slerp chain changes speed and axis abruptly at the middle key (a kink), squad smoothly.',
     spec: (frames) =>
       keyed(
         [
           { frame: 0, q: IDENTITY },
-          { frame: Math.round(frames / 2), q: rotationDegrees(Y, 90) },
+          { frame: Math.round(frames / 3), q: rotationDegrees(Y, 90) },
           { frame: frames, q: multiply(rotationDegrees(X, 90), rotationDegrees(Y, 90)) },
         ],
         'squad',
