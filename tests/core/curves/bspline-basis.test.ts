@@ -14,6 +14,9 @@ import {
 import { bernstein } from '../../../src/core/curves/bezier';
 import { interiorSamples } from './numeric-reference';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const dimensions = fc
   .integer({ min: 1, max: 6 })
   .chain((order) => fc.tuple(fc.constant(order), fc.integer({ min: order, max: order + 7 })));

@@ -5,6 +5,9 @@ import { createBezier } from '../../../src/core/curves/bezier';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import { interiorSamples, relativeDifference, richardsonDerivative } from './numeric-reference';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const coordinate = fc.double({ min: -50, max: 50, noNaN: true, noDefaultInfinity: true });
 const point3 = fc.tuple(coordinate, coordinate, coordinate) as fc.Arbitrary<Vec3>;
 const controlPolygon = fc

@@ -8,6 +8,9 @@ import {
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import { interiorSamples, relativeDifference, richardsonDerivative } from './numeric-reference';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const coordinate = fc.double({ min: -20, max: 20, noNaN: true, noDefaultInfinity: true });
 const point3 = fc.tuple(coordinate, coordinate, coordinate) as fc.Arbitrary<Vec3>;
 

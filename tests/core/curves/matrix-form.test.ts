@@ -14,6 +14,9 @@ import { createBSpline } from '../../../src/core/curves/bspline';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import { interiorSamples } from './numeric-reference';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const coordinate = fc.double({ min: -20, max: 20, noNaN: true, noDefaultInfinity: true });
 const point3 = fc.tuple(coordinate, coordinate, coordinate) as fc.Arbitrary<Vec3>;
 const geometry = fc.tuple(point3, point3, point3, point3) as fc.Arbitrary<Geometry>;

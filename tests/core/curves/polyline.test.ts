@@ -3,6 +3,9 @@ import fc from 'fast-check';
 import { createPolyline } from '../../../src/core/curves/polyline';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const square: readonly Vec3[] = [
   [0, 0, 0],
   [1, 0, 0],

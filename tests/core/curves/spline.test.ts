@@ -8,6 +8,9 @@ import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import type { CurveSpec } from '../../../src/sim/scene';
 import { interiorSamples, relativeDifference, richardsonDerivative } from './numeric-reference';
 
+// A fixed seed keeps the properties deterministic; change it to explore other cases.
+fc.configureGlobal({ seed: 20261215 });
+
 const toThree = (p: Vec3): Vector3 => new Vector3(p[0], p[1], p[2]);
 const fromThree = (v: Vector3): Vec3 => [v.x, v.y, v.z];
 const parameters = Array.from({ length: 101 }, (_, i) => i / 100);
