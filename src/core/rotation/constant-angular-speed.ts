@@ -98,8 +98,10 @@ export function angleTable(curve: OrientationCurve): AngleTable {
 /**
  * The time at which the angle turned reaches `angle` (clamped to [0, totalAngle]): a binary
  * search for the leaf, then Newton's method on A(t) − angle with the exact derivative |ω(t)|,
- * safeguarded by bisection (a step leaving the bracket, or |ω| = 0, bisects instead). Converges
- * quadratically to PARAMETER_TOLERANCE × the leaf width. Where |ω| vanishes on an interval (equal
+ * safeguarded by bisection (a step leaving the bracket, or |ω| = 0, bisects instead), started
+ * from the secant over the leaf. Converges quadratically until |A(t) − angle| is within the
+ * table's own relative tolerance ARC_LENGTH_RELATIVE_TOLERANCE (or t within PARAMETER_TOLERANCE
+ * × the leaf width). Where |ω| vanishes on an interval (equal
  * keys) A is flat and the earliest time is returned.
  */
 export function timeAtAngle(curve: OrientationCurve, table: AngleTable, angle: number): number {
@@ -123,10 +125,18 @@ export function timeAtAngle(curve: OrientationCurve, table: AngleTable, angle: n
   let b = leaf.end;
   if (target <= leaf.angleBefore) return a;
   const tolerance = PARAMETER_TOLERANCE * (b - a);
-  let time = (a + b) / 2;
+  const angleTolerance = ARC_LENGTH_RELATIVE_TOLERANCE * table.totalAngle;
+  // Start from the secant of A over the leaf: within a leaf A is nearly linear, so Newton needs
+  // one or two steps from here.
+  const following = leaves[low + 1];
+  const leafAngle =
+    (following === undefined ? table.totalAngle : following.angleBefore) - leaf.angleBefore;
+  const fraction = leafAngle > 0 ? (target - leaf.angleBefore) / leafAngle : 0.5;
+  let time = a + (b - a) * (fraction > 0 && fraction < 1 ? fraction : 0.5);
   for (let step = 0; step < MAXIMUM_INVERSION_STEPS; step += 1) {
     const f = residual(time);
-    if (f === 0) return time;
+    // The table itself is good to this relative tolerance; iterating further buys nothing.
+    if (Math.abs(f) <= angleTolerance) return time;
     if (f > 0) b = time;
     else a = time;
     const derivative = speed(time);
