@@ -68,7 +68,9 @@ describe('easeParabolic', () => {
       fc.property(splitTimes, ([t1, t2]) => {
         const ease = easeParabolic(t1, t2);
         expect(ease.position(1)).toBeCloseTo(1, 14);
-        for (let i = 0; i <= 40; i++) expect(ease.velocity(i / 40)).toBeGreaterThanOrEqual(0);
+        let slowest = Infinity;
+        for (let i = 0; i <= 40; i++) slowest = Math.min(slowest, ease.velocity(i / 40));
+        expect(slowest).toBeGreaterThanOrEqual(0);
         if (t1 > 1e-9) {
           expect(Math.abs(ease.position(t1 - 1e-14) - ease.position(t1))).toBeLessThan(1e-12);
           expect(Math.abs(ease.velocity(t1 * (1 - 1e-15)) - ease.velocity(t1))).toBeLessThan(1e-12);

@@ -45,12 +45,16 @@ describe('easeSineCruise', () => {
         expect(ease.position(0)).toBe(0);
         expect(ease.position(1)).toBeCloseTo(1, 14);
         let previous = 0;
+        let largestDrop = 0;
+        let slowest = Infinity;
         for (let i = 0; i <= 50; i++) {
           const s = ease.position(i / 50);
-          expect(s).toBeGreaterThanOrEqual(previous - 1e-15);
-          expect(ease.velocity(i / 50)).toBeGreaterThanOrEqual(-1e-15);
+          largestDrop = Math.max(largestDrop, previous - s);
+          slowest = Math.min(slowest, ease.velocity(i / 50));
           previous = s;
         }
+        expect(largestDrop).toBeLessThanOrEqual(1e-15);
+        expect(slowest).toBeGreaterThanOrEqual(-1e-15);
         for (const t of [t1, t2]) {
           if (t <= 1e-9 || t >= 1) continue;
           const before = t - 1e-13;

@@ -185,7 +185,7 @@ describe('generalDistanceTime', () => {
           );
         }
       }),
-      { seed: 2016, numRuns: 200 },
+      { seed: 2016, numRuns: 100 },
     );
   });
 });

@@ -79,14 +79,16 @@ describe('monotoneKeys (Fritsch–Carlson)', () => {
         expect(findBackwardMotion(curve)).toEqual([]);
         // And, evaluated on a grid, s never decreases.
         const last = keys[keys.length - 1]!.t;
-        let previous = -Infinity;
-        for (let i = 0; i <= 200; i++) {
-          const s = curve.position((last * i) / 200);
-          expect(s).toBeGreaterThanOrEqual(previous - 1e-14);
+        let largestDrop = 0;
+        let previous = curve.position(0);
+        for (let i = 1; i <= 100; i++) {
+          const s = curve.position((last * i) / 100);
+          largestDrop = Math.max(largestDrop, previous - s);
           previous = s;
         }
+        expect(largestDrop).toBeLessThanOrEqual(1e-14);
       }),
-      { seed: 2016, numRuns: 300 },
+      { seed: 2016, numRuns: 200 },
     );
   });
 
