@@ -1,4 +1,5 @@
 import fc from 'fast-check';
+import { MathUtils } from 'three';
 import { describe, expect, it } from 'vitest';
 import {
   checkKeys,
@@ -187,5 +188,29 @@ describe('generalDistanceTime', () => {
       }),
       { seed: 2016, numRuns: 100 },
     );
+  });
+});
+
+describe('generalDistanceTime against three.js', () => {
+  it('is MathUtils.smoothstep for rest-to-rest keys (cubic Hermite, v = 0 at both ends)', () => {
+    const curve = generalDistanceTime([
+      { t: 0, s: 0, v: 0 },
+      { t: 1, s: 1, v: 0 },
+    ]);
+    for (let i = 0; i <= 64; i++) {
+      const t = i / 64;
+      expect(Math.abs(curve.position(t) - MathUtils.smoothstep(t, 0, 1))).toBeLessThan(1e-15);
+    }
+  });
+
+  it('is MathUtils.smootherstep when the keys also give a = 0 (quintic Hermite)', () => {
+    const curve = generalDistanceTime([
+      { t: 0, s: 0, v: 0, a: 0 },
+      { t: 1, s: 1, v: 0, a: 0 },
+    ]);
+    for (let i = 0; i <= 64; i++) {
+      const t = i / 64;
+      expect(Math.abs(curve.position(t) - MathUtils.smootherstep(t, 0, 1))).toBeLessThan(1e-15);
+    }
   });
 });
