@@ -51,8 +51,15 @@ export interface MotionLabHandle {
   readonly sharing: Sharing;
   /** Bead centres as drawn. */
   beads(set: BeadSet): Vec3[];
-  /** Total JavaScript milliseconds spent in animation-frame callbacks, and their count. */
-  readonly stats: { readonly ticks: number; readonly jsMilliseconds: number };
+  /**
+   * Total JavaScript milliseconds spent in animation-frame callbacks and their count, and when
+   * the first frame was drawn (milliseconds after navigation start, `performance.now()`).
+   */
+  readonly stats: {
+    readonly ticks: number;
+    readonly jsMilliseconds: number;
+    readonly firstFrameMilliseconds: number | null;
+  };
   /** Where a scene point appears on the page, in CSS pixels (for tests that click on it). */
   screenPosition(point: Vec3): { x: number; y: number };
   /** Resolves once the link written for the current scene is in the address bar. */
@@ -314,24 +321,35 @@ export async function startApp(
     sceneChanged = true;
   });
 
-  const stats = { ticks: 0, jsMilliseconds: 0 };
+  const stats = { ticks: 0, jsMilliseconds: 0, firstFrameMilliseconds: null as number | null };
   const renderTitle = (): void => {
     title.textContent = store.scene.title;
     title.hidden = store.scene.title === '';
   };
+  let failures = 0;
   const tick = (now: number): void => {
     const start = performance.now();
-    playback.tick(now);
-    if (sceneChanged || frameChanged) {
-      if (sceneChanged) renderTitle();
-      viewport.update(store.scene, playback.frame, layerContext());
-      sceneChanged = false;
-      frameChanged = false;
+    try {
+      playback.tick(now);
+      if (sceneChanged || frameChanged) {
+        if (sceneChanged) renderTitle();
+        sceneChanged = false;
+        frameChanged = false;
+        viewport.update(store.scene, playback.frame, layerContext());
+      }
+      if (viewport.renderIfNeeded() && stats.firstFrameMilliseconds === null) {
+        stats.firstFrameMilliseconds = performance.now();
+      }
+    } catch (error) {
+      // One failing frame (a layer's bug) must not stop the loop; say it once, not 60 times a second.
+      if (failures === 0) notify(`Drawing failed: ${String(error)}`, 'error');
+      failures += 1;
+      console.error(error);
+    } finally {
+      stats.ticks += 1;
+      stats.jsMilliseconds += performance.now() - start;
+      requestAnimationFrame(tick);
     }
-    viewport.renderIfNeeded();
-    stats.ticks += 1;
-    stats.jsMilliseconds += performance.now() - start;
-    requestAnimationFrame(tick);
   };
 
   const autoplay = options.autoplay ?? !prefersReducedMotion();

@@ -110,7 +110,8 @@ class BeadSetMesh {
 export function createBeadLayer(): BeadLayer {
   const object = new Group();
   object.name = 'beads';
-  const geometry = new SphereGeometry(1, 12, 8);
+  // 10 × 6 segments (~100 triangles): round at bead size, cheap at 2,000 beads.
+  const geometry = new SphereGeometry(1, 10, 6);
   const sets: Record<BeadSet, BeadSetMesh> = {
     equalU: new BeadSetMesh(object, geometry, EQUAL_U_COLOR, 'beads at equal Δu'),
     equalS: new BeadSetMesh(object, geometry, EQUAL_S_COLOR, 'beads at equal Δs'),

@@ -63,11 +63,24 @@ export function createObjectLayer(): ObjectLayer {
   let scene: Scene | null = null;
   let frame = 0;
   let dirty = true;
+  /** Colours are parsed only when the objects change, not every frame. */
+  let coloured: Scene['objects'] | null = null;
   let lastUnit = -1;
   const counts = new Map<ObjectShape, number>();
 
   const place = (unit: number): void => {
     if (scene === null) return;
+    const recolour = coloured !== scene.objects;
+    coloured = scene.objects;
+    if (recolour) {
+      // Grow a shape's mesh before writing, so no instance is written into a mesh then dropped.
+      for (const shape of OBJECT_SHAPES) counts.set(shape, 0);
+      for (const spec of scene.objects) counts.set(spec.shape, counts.get(spec.shape)! + 1);
+      for (const [shape, needed] of counts) {
+        const capacity = meshes.get(shape)!.instanceMatrix.count;
+        if (needed > capacity) create(shape, Math.max(needed, capacity * 2));
+      }
+    }
     const state = evaluateScene(scene, frame);
     const size = unit * OBJECT_SIZE;
     scale.set(size, size, size);
@@ -75,20 +88,19 @@ export function createObjectLayer(): ObjectLayer {
     scene.objects.forEach((spec, i) => {
       const evaluated = state.objects[i];
       if (evaluated === undefined) return;
-      const n = counts.get(spec.shape) ?? 0;
-      let mesh = meshes.get(spec.shape)!;
-      if (n >= mesh.instanceMatrix.count) mesh = create(spec.shape, mesh.instanceMatrix.count * 2);
+      const n = counts.get(spec.shape)!;
+      const mesh = meshes.get(spec.shape)!;
       const p = evaluated.position;
       position.set(p[0], p[1], p[2]);
       toThreeQuaternion(evaluated.orientation, rotation);
       mesh.setMatrixAt(n, matrix.compose(position, rotation, scale));
-      mesh.setColorAt(n, color.set(spec.color));
+      if (recolour) mesh.setColorAt(n, color.set(spec.color));
       counts.set(spec.shape, n + 1);
     });
     for (const [shape, mesh] of meshes) {
-      mesh.count = counts.get(shape) ?? 0;
+      mesh.count = counts.get(shape)!;
       mesh.instanceMatrix.needsUpdate = true;
-      if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+      if (recolour && mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
     }
   };
 

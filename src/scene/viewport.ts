@@ -37,6 +37,25 @@ export interface CameraView {
 
 export const BACKGROUND_COLOR = 0xf4f5f7;
 
+/**
+ * True for a CPU rasterizer (SwiftShader, llvmpipe): there multisampling multiplies the cost of
+ * every pixel, so the view goes without it and stays interactive.
+ */
+export function isSoftwareRenderer(renderer: WebGLRenderer): boolean {
+  const gl = renderer.getContext();
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
+function createRenderer(antialias: boolean): WebGLRenderer {
+  const renderer = new WebGLRenderer({ antialias });
+  if (!antialias || !isSoftwareRenderer(renderer)) return renderer;
+  renderer.dispose();
+  renderer.forceContextLoss();
+  return new WebGLRenderer({ antialias: false });
+}
+
 export class Viewport {
   readonly renderer: WebGLRenderer;
   readonly camera: PerspectiveCamera;
@@ -55,7 +74,7 @@ export class Viewport {
 
   constructor(container: HTMLElement, options: { antialias?: boolean } = {}) {
     this.#container = container;
-    this.renderer = new WebGLRenderer({ antialias: options.antialias ?? true });
+    this.renderer = createRenderer(options.antialias ?? true);
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.domElement.classList.add('viewport__canvas');
     this.renderer.domElement.setAttribute('aria-label', '3D view of the scene');

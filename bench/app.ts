@@ -1,0 +1,245 @@
+/**
+ * The app benchmark (issue 3, "Performance"): the production build in headless Chromium
+ * (SwiftShader, software WebGL) on this machine.
+ *
+ * - time from navigation to the first rendered frame (target ≤ 1 s), for the default scene;
+ * - frames per second and JavaScript time per frame while playing a heavy scene: a 50-point
+ *   curve, 1,000 beads per set and 100 moving objects (targets 60 fps and ≤ 2 ms JS per frame);
+ *   JS time is what the app's animation-frame callback spends (evaluation, instance matrices,
+ *   issuing the draw), measured inside the page;
+ * - the gzipped size of the built JavaScript (target ≤ 250 KB).
+ *
+ * The heavy scene is opened the way a student opens it: as a link (#s=…) encoded by the sim codec.
+ * Prints a table and writes bench/results/app.json.
+ */
+import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { chromium, type Page } from 'playwright';
+import { build, preview } from 'vite';
+import { CHROMIUM_FLAGS, findChromium } from '../scripts/chromium.mjs';
+import { encodeScene } from '../src/sim/codec';
+import { createCurveSpec, createObject, createScene, defaultScene } from '../src/sim/default-scene';
+import type { Scene } from '../src/sim/scene';
+import { buildHash } from '../src/sim/link';
+import type { BenchmarkSuite } from './suite';
+import { median } from './timing';
+
+const root = join(import.meta.dirname, '..');
+const OUT_DIR = join(root, 'dist');
+const RESULTS = join(root, 'bench', 'results', 'app.json');
+const VIEWPORT = { width: 1280, height: 800 };
+const WARM_UP_MILLISECONDS = 1500;
+const SAMPLE_MILLISECONDS = 5000;
+const FIRST_FRAME_RUNS = 3;
+
+interface LabStats {
+  frames: number;
+  ticks: number;
+  jsMilliseconds: number;
+  firstFrameMilliseconds: number | null;
+}
+
+/** A 50-point curve winding through 3D, 1,000 beads per set, 100 objects at varied speeds. */
+export function heavyScene(): Scene {
+  const points = Array.from({ length: 50 }, (_, i) => {
+    const t = (i / 49) * 4 * Math.PI;
+    return [
+      4 * Math.cos(t) * (1 - i / 120),
+      0.6 * Math.sin(3 * t),
+      4 * Math.sin(t) * (1 - i / 120),
+    ] as const;
+  });
+  const curve = createCurveSpec({ points, type: 'catmull-rom' });
+  const speeds = [
+    { kind: 'constant' },
+    { kind: 'sine' },
+    { kind: 'parabolic', t1: 0.2, t2: 0.7 },
+  ] as const;
+  const objects = Array.from({ length: 100 }, (_, i) =>
+    createObject(curve.id, { id: `object-${i + 1}`, speed: speeds[i % speeds.length]! }),
+  );
+  const base = defaultScene();
+  return createScene({
+    title: 'Benchmark: 50 points, 1,000 beads, 100 objects',
+    curves: [curve],
+    objects,
+    timeline: { frames: 600, fps: 60, loop: true, frame: 0 },
+    view: { ...base.view, beads: { count: 1000, equalU: true, equalS: true } },
+  });
+}
+
+function gzippedJavaScript(): { files: number; rawBytes: number; gzipBytes: number } {
+  const assets = join(OUT_DIR, 'assets');
+  const files = readdirSync(assets).filter((f) => f.endsWith('.js'));
+  let rawBytes = 0;
+  let gzipBytes = 0;
+  for (const file of files) {
+    const bytes = readFileSync(join(assets, file));
+    rawBytes += bytes.length;
+    gzipBytes += gzipSync(bytes, { level: 9 }).length;
+  }
+  return { files: files.length, rawBytes, gzipBytes };
+}
+
+const stats = (page: Page): Promise<LabStats & { now: number }> =>
+  page.evaluate(() => {
+    const lab = (
+      window as unknown as { __motionLab: { frames: number; stats: Omit<LabStats, 'frames'> } }
+    ).__motionLab;
+    return { frames: lab.frames, ...lab.stats, now: performance.now() };
+  });
+
+const waitForFirstFrame = (page: Page): Promise<unknown> =>
+  page.waitForFunction(
+    () =>
+      ((window as unknown as { __motionLab?: { frames: number } }).__motionLab?.frames ?? 0) > 0,
+    null,
+    { timeout: 60_000 },
+  );
+
+async function playback(page: Page): Promise<{ fps: number; jsMillisecondsPerFrame: number }> {
+  await page.waitForTimeout(WARM_UP_MILLISECONDS);
+  const a = await stats(page);
+  await page.waitForTimeout(SAMPLE_MILLISECONDS);
+  const b = await stats(page);
+  const seconds = (b.now - a.now) / 1000;
+  return {
+    fps: (b.frames - a.frames) / seconds,
+    jsMillisecondsPerFrame: (b.jsMilliseconds - a.jsMilliseconds) / Math.max(1, b.ticks - a.ticks),
+  };
+}
+
+export const appSuite: BenchmarkSuite = {
+  name: 'App in headless Chromium (production build)',
+  async run() {
+    const executablePath = findChromium();
+    if (!executablePath) {
+      console.log(
+        'Chromium not found: skipped (run `npm test` once, it installs Debian’s chromium).',
+      );
+      return;
+    }
+    await build({ root, logLevel: 'warn', build: { outDir: OUT_DIR } });
+    const size = gzippedJavaScript();
+    const server = await preview({
+      root,
+      preview: { host: '127.0.0.1', port: 0 },
+      logLevel: 'warn',
+    });
+    const address = server.httpServer.address();
+    if (address === null || typeof address === 'string')
+      throw new Error('preview server has no port');
+    const url = `http://127.0.0.1:${address.port}/`;
+    const browser = await chromium.launch({ executablePath, args: CHROMIUM_FLAGS, headless: true });
+    try {
+      const firstFrames: number[] = [];
+      let defaultPlayback = { fps: 0, jsMillisecondsPerFrame: 0 };
+      for (let run = 0; run < FIRST_FRAME_RUNS; run += 1) {
+        // A fresh profile each time: no cache, no saved scene.
+        const context = await browser.newContext({ viewport: VIEWPORT });
+        const page = await context.newPage();
+        await page.goto(url);
+        await waitForFirstFrame(page);
+        firstFrames.push((await stats(page)).firstFrameMilliseconds ?? Number.NaN);
+        if (run === FIRST_FRAME_RUNS - 1) defaultPlayback = await playback(page);
+        await context.close();
+      }
+
+      const heavy = heavyScene();
+      const hash = buildHash({ scene: await encodeScene(heavy) });
+      const context = await browser.newContext({ viewport: VIEWPORT });
+      const page = await context.newPage();
+      await page.goto(url + hash);
+      await waitForFirstFrame(page);
+      const loaded = await page.evaluate(() => {
+        const lab = (
+          window as unknown as {
+            __motionLab: { store: { scene: Scene }; beads(set: string): unknown[] };
+          }
+        ).__motionLab;
+        return {
+          points: lab.store.scene.curves[0]!.points.length,
+          objects: lab.store.scene.objects.length,
+          beads: lab.beads('equalU').length + lab.beads('equalS').length,
+        };
+      });
+      const heavyFirstFrame = (await stats(page)).firstFrameMilliseconds ?? Number.NaN;
+      const heavyPlayback = await playback(page);
+      await context.close();
+
+      const results = {
+        date: new Date().toISOString(),
+        browser: `${browser.version()} (headless, SwiftShader WebGL)`,
+        viewport: VIEWPORT,
+        firstFrameMilliseconds: median(firstFrames),
+        firstFrameRuns: firstFrames,
+        defaultScene: defaultPlayback,
+        heavyScene: {
+          ...loaded,
+          linkCharacters: hash.length,
+          firstFrameMilliseconds: heavyFirstFrame,
+          ...heavyPlayback,
+        },
+        javascript: size,
+        targets: {
+          firstFrameMilliseconds: 1000,
+          fps: 60,
+          jsMillisecondsPerFrame: 2,
+          gzipBytes: 250 * 1024,
+        },
+      };
+      mkdirSync(join(root, 'bench', 'results'), { recursive: true });
+      writeFileSync(RESULTS, `${JSON.stringify(results, null, 2)}\n`);
+
+      const row = (name: string, value: string, target: string, ok: boolean) => ({
+        measure: name,
+        value,
+        target,
+        met: ok ? 'yes' : 'no',
+      });
+      console.table([
+        row(
+          'navigation → first frame (default scene)',
+          `${results.firstFrameMilliseconds.toFixed(0)} ms`,
+          '≤ 1000 ms',
+          results.firstFrameMilliseconds <= 1000,
+        ),
+        row('fps, default scene', defaultPlayback.fps.toFixed(1), '60', defaultPlayback.fps >= 58),
+        row(
+          'JS per frame, default scene',
+          `${defaultPlayback.jsMillisecondsPerFrame.toFixed(2)} ms`,
+          '≤ 2 ms',
+          defaultPlayback.jsMillisecondsPerFrame <= 2,
+        ),
+        row(
+          `fps, ${loaded.points} points, ${loaded.beads} beads, ${loaded.objects} objects`,
+          heavyPlayback.fps.toFixed(1),
+          '60',
+          heavyPlayback.fps >= 58,
+        ),
+        row(
+          'JS per frame, heavy scene',
+          `${heavyPlayback.jsMillisecondsPerFrame.toFixed(2)} ms`,
+          '≤ 2 ms',
+          heavyPlayback.jsMillisecondsPerFrame <= 2,
+        ),
+        row(
+          'gzipped JavaScript',
+          `${(size.gzipBytes / 1024).toFixed(1)} KB (${size.files} file(s), ${(size.rawBytes / 1024).toFixed(0)} KB raw)`,
+          '≤ 250 KB',
+          size.gzipBytes <= 250 * 1024,
+        ),
+      ]);
+      console.log(`Heavy scene link: ${hash.length} characters. Results: bench/results/app.json`);
+    } finally {
+      await browser.close();
+      await new Promise<void>((resolve) => server.httpServer.close(() => resolve()));
+    }
+  },
+};
+
+// Run alone with `npx tsx bench/app.ts`.
+if (import.meta.url === `file://${process.argv[1]}`) {
+  await appSuite.run();
+}
