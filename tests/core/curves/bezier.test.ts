@@ -172,20 +172,21 @@ describe('Bézier invariants', () => {
     );
   });
 
-  it('where a curve is evaluated, every point lies in the bounding box of its control points', () => {
-    // The box is a weaker test than the convex hull but needs no hull algorithm: if the curve
-    // left the hull along some direction, it would leave the box in a rotated frame too, and the
-    // property runs over random control points in every orientation.
+  it('where a curve is evaluated, every point lies in the convex hull of its control points', () => {
+    // The hull is the intersection of the half-spaces {x : x·d ≤ maxᵢ Bᵢ·d} over all directions
+    // d, so a point outside it is caught by some direction; the property draws random ones.
+    const direction = point3.filter(([x, y, z]) => x * x + y * y + z * z > 1e-6);
     fc.assert(
       fc.property(
         fc.array(point3, { minLength: 1, maxLength: 9 }),
         fc.double({ min: 0, max: 1, noNaN: true }),
-        (points, u) => {
+        fc.array(direction, { minLength: 8, maxLength: 8 }),
+        (points, u, directions) => {
           const p = createBezier(points).point(u);
-          for (let axis = 0; axis < 3; axis++) {
-            const values = points.map((q) => q[axis] as number);
-            expect(p[axis]).toBeGreaterThanOrEqual(Math.min(...values) - 1e-12);
-            expect(p[axis]).toBeLessThanOrEqual(Math.max(...values) + 1e-12);
+          for (const d of directions) {
+            const along = (q: Vec3): number => q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
+            const bound = Math.max(...points.map(along));
+            expect(along(p)).toBeLessThanOrEqual(bound + 1e-9 * (1 + Math.abs(bound)));
           }
         },
       ),

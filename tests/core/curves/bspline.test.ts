@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createBSpline } from '../../../src/core/curves/bspline';
 import { createBezier } from '../../../src/core/curves/bezier';
+import { basisRow } from '../../../src/core/curves/bspline-basis';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import { interiorSamples, relativeDifference, richardsonDerivative } from './numeric-reference';
 
@@ -131,6 +132,28 @@ describe('closed B-spline', () => {
 });
 
 describe('B-spline derivatives and invariants', () => {
+  it('where de Boor evaluates the curve, it equals the definition Σ Bᵢ Nᵢ,ₖ(u) and its derivatives', () => {
+    fc.assert(
+      fc.property(controlPolygon, fc.boolean(), unit, ([order, points], clamped, u) => {
+        const curve = createBSpline(points, order, { clamped });
+        const sum = (derivative: number): Vec3 => {
+          const row = basisRow(curve.knots, order, u, derivative);
+          const total: [number, number, number] = [0, 0, 0];
+          row.forEach((n, i) => {
+            const p = points[i] as Vec3;
+            total[0] += n * p[0];
+            total[1] += n * p[1];
+            total[2] += n * p[2];
+          });
+          return total;
+        };
+        expect(relativeDifference(curve.point(u), sum(0))).toBeLessThan(1e-12);
+        expect(relativeDifference(curve.firstDerivative(u), sum(1))).toBeLessThan(1e-11);
+        expect(relativeDifference(curve.secondDerivative(u), sum(2))).toBeLessThan(1e-10);
+      }),
+    );
+  });
+
   it('where P′ and P″ are compared with Richardson differences inside the spans, they agree', () => {
     for (const clamped of [false, true]) {
       for (let order = 2; order <= 5; order++) {
@@ -164,20 +187,31 @@ describe('B-spline derivatives and invariants', () => {
     );
   });
 
-  it('where a point is evaluated, it lies in the bounding box of the span’s k control points', () => {
+  it('where a point is evaluated, it lies in the convex hull of the span’s k control points', () => {
+    // The hull is the intersection of the half-planes {x : x·d ≤ maxᵢ Bᵢ·d} over all directions d,
+    // so a point outside it is caught by some direction; the property draws random ones.
+    const direction = fc
+      .tuple(coordinate, coordinate, coordinate)
+      .filter(([x, y, z]) => x * x + y * y + z * z > 1e-6);
     fc.assert(
-      fc.property(controlPolygon, fc.boolean(), unit, ([order, points], clamped, u) => {
-        const curve = createBSpline(points, order, { clamped });
-        const spans = points.length - order + 1;
-        const span = Math.min(Math.floor(u * spans), spans - 1);
-        const local = points.slice(span, span + order);
-        const p = curve.point(u);
-        for (let axis = 0; axis < 3; axis++) {
-          const values = local.map((q) => q[axis] as number);
-          expect(p[axis]).toBeGreaterThanOrEqual(Math.min(...values) - 1e-9);
-          expect(p[axis]).toBeLessThanOrEqual(Math.max(...values) + 1e-9);
-        }
-      }),
+      fc.property(
+        controlPolygon,
+        fc.boolean(),
+        unit,
+        fc.array(direction, { minLength: 8, maxLength: 8 }),
+        ([order, points], clamped, u, directions) => {
+          const curve = createBSpline(points, order, { clamped });
+          const spans = points.length - order + 1;
+          const span = Math.min(Math.floor(u * spans), spans - 1);
+          const local = points.slice(span, span + order);
+          const p = curve.point(u);
+          for (const d of directions) {
+            const along = (q: Vec3): number => q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
+            const bound = Math.max(...local.map(along));
+            expect(along(p)).toBeLessThanOrEqual(bound + 1e-9 * (1 + Math.abs(bound)));
+          }
+        },
+      ),
     );
   });
 });
