@@ -98,12 +98,13 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   const eulerInputs = (['x', 'y', 'z'] as const).map((axis) =>
     numberField(`Euler ${axis} (degrees)`, `euler-${axis}`),
   );
-  const eulerForm = element('form', '', 'ml-row');
+  const eulerForm = element('form');
   eulerForm.append(
-    element('strong', 'Euler angles (°)'),
-    labelled('order ', orderSelect),
-    ...eulerInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
-    submit('Set Euler angles'),
+    row(element('strong', 'Euler angles (°)'), labelled('order ', orderSelect)),
+    row(
+      ...eulerInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
+      submit('Set Euler angles'),
+    ),
   );
   eulerForm.addEventListener('submit', (event) => {
     event.preventDefault();
@@ -127,12 +128,13 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
     numberField(`Axis ${axis}`, `axis-${axis}`),
   );
   const angleInput = numberField('Angle (degrees)', 'angle');
-  const axisForm = element('form', '', 'ml-row');
+  const axisForm = element('form');
   axisForm.append(
-    element('strong', 'Axis–angle'),
-    ...axisInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
-    labelled('angle (°) ', angleInput),
-    submit('Set axis–angle'),
+    row(
+      element('strong', 'Axis–angle'),
+      ...axisInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
+    ),
+    row(labelled('angle (°) ', angleInput), submit('Set axis–angle')),
   );
   axisForm.addEventListener('submit', (event) => {
     event.preventDefault();
@@ -160,6 +162,7 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
     'Euler angles about the fixed x, y, z axes, applied in the chosen order (three.js convention). Axis–angle: any non-zero axis, right-hand rule.',
     'ml-note',
   );
+  root.style.cssText = 'display: grid; gap: 0.4rem;';
   root.append(title, frameForm, eulerForm, axisForm, message, note);
 
   function fill(): void {
@@ -193,6 +196,12 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
       fill();
     },
   };
+}
+
+function row(...children: HTMLElement[]): HTMLElement {
+  const node = element('div', '', 'ml-row');
+  node.append(...children);
+  return node;
 }
 
 function submit(text: string): HTMLButtonElement {
