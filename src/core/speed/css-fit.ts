@@ -4,7 +4,8 @@
  * Least squares: minimize E(θ) = Σⱼ (Y(tⱼ; θ) − s(tⱼ))² over θ = (x1, y1, x2, y2) with x1, x2 ∈
  * [0, 1], at the midpoints tⱼ = (j + ½)/m of m equal steps (so E/m is the midpoint rule for
  * ∫₀¹ (Y − s)² dt, error O(1/m²)). Y(t; θ) is the CSS curve's progress, y(u) where x(u) = t.
- * Solver: Levenberg–Marquardt (Moré 1978 scaling, diag(JᵀJ)) with steps projected onto the box,
+ * Solver: Levenberg–Marquardt (Moré 1978 scaling, diag(JᵀJ)) with steps projected onto the
+ * feasible set (x1, x2 ∈ [0, 1]; with `monotone`, also 0 ≤ y1 ≤ y2 ≤ 1),
  * from several starts — the cubic Hermite match of the end speeds (x1 = ⅓, y1 = v(0)/3, x2 = ⅔,
  * y2 = 1 − v(1)/3, exact when s is a cubic polynomial with s(0) = 0, s(1) = 1) and the five CSS
  * keywords — keeping the best. The Jacobian is exact, by implicit differentiation of x(u) = t:
@@ -17,6 +18,7 @@
 import { CSS_BEZIER_EXACT_EPSILON } from '../tolerance';
 import { cssCubicBezier, type CubicBezierPoints } from './css-cubic-bezier';
 import { CSS_EASING_KEYWORDS } from './css-text';
+import { isMonotone } from './analysis';
 import type { DistanceTime } from './distance-time';
 
 export interface CssFit {
@@ -32,11 +34,21 @@ export interface CssFitOptions {
   readonly samples?: number;
   /** Levenberg–Marquardt iterations per start (default 60). */
   readonly iterations?: number;
+  /**
+   * Keep 0 ≤ y1 ≤ y2 ≤ 1, so the Bernstein coefficients 3y1, 3(y2 − y1), 3(1 − y2) of y′ are
+   * ≥ 0 and the exported ease never runs backwards (a sufficient condition). By default on when
+   * the source itself never runs backwards (`isMonotone`).
+   */
+  readonly monotone?: boolean;
 }
 
 export function fitCssCubicBezier(source: DistanceTime, options: CssFitOptions = {}): CssFit {
   const m = Math.max(8, Math.floor(options.samples ?? 100));
   const iterations = options.iterations ?? 60;
+  const monotone = options.monotone ?? isMonotone(source);
+  const project = projection(monotone);
+  const yBounds = monotone ? ([0, 1] as const) : ([-Infinity, Infinity] as const);
+  const bounds = [[0, 1] as const, yBounds, [0, 1] as const, yBounds];
   const times = Array.from({ length: m }, (_, j) => (j + 0.5) / m);
   const targets = times.map((t) => source.position(t));
 
@@ -49,7 +61,7 @@ export function fitCssCubicBezier(source: DistanceTime, options: CssFitOptions =
 
   let best: { theta: number[]; cost: number } | null = null;
   for (const start of starts) {
-    const result = levenbergMarquardt(clampBox(start), times, targets, iterations);
+    const result = levenbergMarquardt(project(start), times, targets, iterations, project, bounds);
     if (best === null || result.cost < best.cost) best = result;
   }
   const theta = best!.theta;
@@ -67,8 +79,25 @@ export function fitCssCubicBezier(source: DistanceTime, options: CssFitOptions =
 
 const finiteOr = (value: number, fallback: number) => (Number.isFinite(value) ? value : fallback);
 
-const clampBox = (theta: readonly number[]): number[] =>
-  theta.map((value, k) => (k % 2 === 0 ? Math.min(1, Math.max(0, value)) : value));
+const clampUnit = (value: number) => Math.min(1, Math.max(0, value));
+
+/**
+ * The feasible set's projection: x1, x2 clamped to [0, 1]; with `monotone` also (y1, y2) onto
+ * {0 ≤ y1 ≤ y2 ≤ 1} (a crossed pair goes to its mean first, then both are clamped).
+ */
+function projection(monotone: boolean): (theta: readonly number[]) => number[] {
+  return (theta) => {
+    let [x1, y1, x2, y2] = theta as [number, number, number, number];
+    x1 = clampUnit(x1);
+    x2 = clampUnit(x2);
+    if (monotone) {
+      if (y1 > y2) y1 = y2 = 0.5 * (y1 + y2);
+      y1 = clampUnit(y1);
+      y2 = clampUnit(y2);
+    }
+    return [x1, y1, x2, y2];
+  };
+}
 
 /** Residuals and Jacobian rows at θ; the residual is Y(tⱼ; θ) − s(tⱼ). */
 function residualsAndJacobian(
@@ -104,6 +133,8 @@ function levenbergMarquardt(
   times: readonly number[],
   targets: readonly number[],
   iterations: number,
+  project: (theta: readonly number[]) => number[],
+  bounds: readonly (readonly [number, number])[],
 ): { theta: number[]; cost: number } {
   let theta = start;
   let current = residualsAndJacobian(theta, times, targets);
@@ -117,20 +148,37 @@ function levenbergMarquardt(
         for (let b = 0; b < 4; b++) normal[a]![b]! += row[a]! * row[b]!;
       }
     });
+    // Active set: a parameter on a bound that the descent direction −g pushes outwards is held
+    // fixed for this iteration, so the other parameters get full Gauss–Newton steps.
+    const active = theta.map((value, k) => {
+      const [low, high] = bounds[k]!;
+      return (value <= low && gradient[k]! > 0) || (value >= high && gradient[k]! < 0);
+    });
     let improved = false;
     for (let attempt = 0; attempt < 12 && !improved; attempt++) {
       const system = normal.map((row, a) =>
-        row.map((value, b) => (a === b ? value + damping * Math.max(value, 1e-12) : value)),
+        row.map((value, b) =>
+          active[a] || active[b]
+            ? a === b
+              ? 1
+              : 0
+            : a === b
+              ? value + damping * Math.max(value, 1e-12)
+              : value,
+        ),
       );
       const step = solveSmall(
         system,
-        gradient.map((g) => -g),
+        gradient.map((g, k) => (active[k] ? 0 : -g)),
       );
       if (step === null) {
         damping *= 4;
         continue;
       }
-      const candidate = clampBox(theta.map((value, k) => value + step[k]!));
+      const candidate = project(theta.map((value, k) => value + step[k]!));
+      // A step that the projection (or round-off) cancels: a constrained stationary point.
+      const moved = Math.max(...candidate.map((value, k) => Math.abs(value - theta[k]!)));
+      if (!(moved > 1e-13)) return { theta, cost: current.cost };
       const trial = residualsAndJacobian(candidate, times, targets);
       if (trial.cost < current.cost) {
         const gain = current.cost - trial.cost;

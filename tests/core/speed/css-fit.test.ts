@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { formatCssEasing } from '../../../src/core/speed/css-text';
 import { cssCubicBezier } from '../../../src/core/speed/css-cubic-bezier';
 import { fitCssCubicBezier } from '../../../src/core/speed/css-fit';
 import { easeParabolic } from '../../../src/core/speed/ease-parabolic';
@@ -54,5 +55,22 @@ describe('fitCssCubicBezier', () => {
       keywordSquares += (easeInOut.position(t) - easeSine.position(t)) ** 2;
     }
     expect(fit.rmsError).toBeLessThanOrEqual(Math.sqrt(keywordSquares / 100));
+  });
+});
+
+describe('fitCssCubicBezier with the monotone constraint', () => {
+  it('keeps 0 ≤ y1 ≤ y2 ≤ 1 for a source that never runs back, so the export never does either', () => {
+    const fit = fitCssCubicBezier(easeSine);
+    expect(fit.points.y1).toBeGreaterThanOrEqual(0);
+    expect(fit.points.y1).toBeLessThanOrEqual(fit.points.y2);
+    expect(fit.points.y2).toBeLessThanOrEqual(1);
+    expect(formatCssEasing(fit.points)).toBe('cubic-bezier(0.364, 0, 0.636, 1)');
+  });
+
+  it('is matched or beaten by the unconstrained fit, which may overshoot', () => {
+    const constrained = fitCssCubicBezier(easeSine);
+    const free = fitCssCubicBezier(easeSine, { monotone: false });
+    expect(free.rmsError).toBeLessThanOrEqual(constrained.rmsError * (1 + 1e-9));
+    expect(free.points.y1).toBeLessThan(0);
   });
 });
