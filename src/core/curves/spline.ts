@@ -22,6 +22,9 @@
  * - bspline: the order k is rounded to an integer and clamped to 2 ≤ k ≤ n, so 2 points give the
  *   segment and k > n is lowered to n (a clamped curve with k = n is the Bézier curve).
  *
+ * Defaults for absent fields: open, centripetal Catmull-Rom with tension ½, clamped B-spline of
+ * order 4, a single Bézier.
+ *
  * NaN or ±Infinity anywhere (a coordinate, a tangent, the tension, the order) raises a RangeError
  * naming the field: such a value is a bug or a corrupt link, not a short list.
  */

@@ -190,6 +190,32 @@ describe('Catmull-Rom invariants', () => {
   });
 });
 
+describe('uniform Catmull-Rom affine invariance', () => {
+  it('where the points go through any affine map, the uniform curve goes with them', () => {
+    // Uniform tangents are linear in the points, so the curve commutes with every affine map;
+    // centripetal and chordal depend on distances and only commute with rigid motions (above).
+    const transform = (p: Vec3): Vec3 => [
+      1.5 * p[0] - 0.4 * p[1] + 2,
+      0.3 * p[0] + 2 * p[2] - 1,
+      -p[1] + 0.7 * p[2] + 4,
+    ];
+    fc.assert(
+      fc.property(
+        fc.array(point3, { minLength: 2, maxLength: 7 }),
+        fc.boolean(),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (points, closed, tension, u) => {
+          const options = { parametrization: 'uniform', closed, tension } as const;
+          const moved = createCatmullRom(points.map(transform), options).point(u);
+          const expected = transform(createCatmullRom(points, options).point(u));
+          expect(maxAbsDifference(moved, expected)).toBeLessThan(1e-9);
+        },
+      ),
+    );
+  });
+});
+
 describe('Catmull-Rom degenerate input', () => {
   it('where there are two points, every parametrization gives the straight segment', () => {
     for (const parametrization of ['uniform', 'centripetal', 'chordal'] as const) {
