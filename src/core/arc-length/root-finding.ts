@@ -8,6 +8,7 @@ import type { Curve } from '../curves/curve';
 import { requireFinite } from '../errors';
 import { ARC_LENGTH_RELATIVE_TOLERANCE, PARAMETER_TOLERANCE } from '../tolerance';
 import { adaptiveSpeedIntegral, type QuadratureTally } from './adaptive-gauss';
+import { locateSpeedMinima } from './cusps';
 import { gaussLegendreRule, speedIntegral, type GaussLegendreRule } from './gauss-legendre';
 import type { Evaluations } from './method-result';
 
@@ -30,10 +31,18 @@ export class ArcLengthFunction {
   /** LEN(u₁, 1), the most s can be. */
   readonly total: number;
 
+  secondDerivatives = 0;
+  /** Speed minima in (u₁, 1): every LEN is split there (see cusps.ts). */
+  private readonly minima: readonly number[];
+
   constructor(
     readonly curve: Curve,
     readonly start: number,
   ) {
+    const minima = locateSpeedMinima(curve, start, 1);
+    this.minima = minima.parameters;
+    this.firstDerivatives += minima.firstDerivatives;
+    this.secondDerivatives += minima.secondDerivatives;
     this.total = this.between(start, 1);
   }
 
@@ -42,6 +51,19 @@ export class ArcLengthFunction {
     const lo = Math.min(a, b);
     const hi = Math.max(a, b);
     if (!(hi > lo)) return 0;
+    let sum = 0;
+    let from = lo;
+    for (const cusp of this.minima) {
+      if (cusp > from && cusp < hi) {
+        sum += this.smoothBetween(from, cusp);
+        from = cusp;
+      }
+    }
+    sum += this.smoothBetween(from, hi);
+    return b < a ? -sum : sum;
+  }
+
+  private smoothBetween(lo: number, hi: number): number {
     const scale = speedIntegral(this.curve, lo, hi, this.rule);
     const tally = this.tally;
     tally.value = 0;
@@ -56,7 +78,7 @@ export class ArcLengthFunction {
       tally,
     );
     this.firstDerivatives += tally.firstDerivatives;
-    return b < a ? -tally.value : tally.value;
+    return tally.value;
   }
 
   speed(u: number): number {
@@ -66,7 +88,11 @@ export class ArcLengthFunction {
   }
 
   get evaluations(): Evaluations {
-    return { points: 0, firstDerivatives: this.firstDerivatives, secondDerivatives: 0 };
+    return {
+      points: 0,
+      firstDerivatives: this.firstDerivatives,
+      secondDerivatives: this.secondDerivatives,
+    };
   }
 }
 

@@ -1,0 +1,15 @@
+/**
+ * `npm run bench`: runs every benchmark suite in turn. A suite prints its own table and writes
+ * its results under bench/results/. Add a suite by appending it to the list.
+ */
+import { arcLengthSuite } from './arclength';
+import type { BenchmarkSuite } from './suite';
+
+const suites: readonly BenchmarkSuite[] = [arcLengthSuite];
+
+for (const suite of suites) {
+  const start = performance.now();
+  console.log(`\n## ${suite.name}\n`);
+  await suite.run();
+  console.log(`\n(${suite.name}: ${((performance.now() - start) / 1000).toFixed(1)} s)`);
+}
