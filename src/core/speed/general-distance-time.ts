@@ -4,7 +4,7 @@
  *
  * - Between two keys the piece is the cubic Hermite interpolant of (sᵢ, vᵢ) and (sᵢ₊₁, vᵢ₊₁);
  *   where either key gives an acceleration it is the quintic Hermite interpolant of (s, v, a) at
- *   both ends (Farin, Curves and Surfaces for CAGD, §7; the quintic basis is the standard one).
+ *   both ends (the standard quintic Hermite basis; its position-only part is 10u³ − 15u⁴ + 6u⁵).
  *   A quintic piece whose other key has no acceleration takes there the second derivative the
  *   cubic piece would have, so giving one aᵢ changes only the two pieces beside key i.
  * - A key without velocity (v = null) takes one from the data, with no finite differences of a
