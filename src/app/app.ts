@@ -11,7 +11,10 @@ import { SceneStore } from '../sim/store';
 import { createBeadLayer, EQUAL_S_COLOR, EQUAL_U_COLOR, type BeadSet } from '../scene/bead-layer';
 import { createCurveLayer } from '../scene/curve-layer';
 import type { LayerContext, SceneLayer } from '../scene/layer';
+import { createFitLayer } from '../scene/fit-layer';
 import { createObjectLayer } from '../scene/object-layer';
+import { createOrientationLayer } from '../scene/orientation-layer';
+import { createTrailLayer } from '../scene/trail-layer';
 import { Viewport, type CameraView } from '../scene/viewport';
 import type { AppContext } from '../ui/context';
 import { element } from '../ui/dom';
@@ -139,7 +142,7 @@ export async function startApp(
   const objectLayer = createObjectLayer();
   const layers: SceneLayer[] = [curveLayer, beadLayer, objectLayer];
   // Other engineers' layers: one failing to build must not take the editor down.
-  for (const create of [] as (() => SceneLayer)[]) {
+  for (const create of [createTrailLayer, createFitLayer, createOrientationLayer]) {
     try {
       layers.push(create());
     } catch (error) {
