@@ -57,10 +57,12 @@ const reflect = (center: Vec3, other: Vec3): Vec3 => [
 ];
 
 /**
- * The four points of segment i (from Pᵢ to Pᵢ₊₁) with three.js's end handling: open curves
- * extrapolate the missing neighbour (three computes (P₀ − P₁) + P₀, the same value).
+ * The four points [Pᵢ₋₁, Pᵢ, Pᵢ₊₁, Pᵢ₊₂] that shape segment i (from Pᵢ to Pᵢ₊₁), with three.js's
+ * end handling: an open curve extrapolates the missing neighbour as (P₀ − P₁) + P₀ and
+ * (Pₙ₋₁ − Pₙ₋₂) + Pₙ₋₁, a closed one wraps around. Needs at least two points and
+ * 0 ≤ i < number of segments (the caller checks).
  */
-function segmentNeighbourhood(
+export function segmentNeighbourhood(
   points: readonly Vec3[],
   closed: boolean,
   i: number,

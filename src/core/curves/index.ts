@@ -49,7 +49,12 @@ export { hermiteSegmentCoefficients } from './piecewise-cubic';
 export { createHermiteSegment, createPiecewiseHermite, hermiteBasis } from './hermite';
 
 export type { CatmullRomCurve, CatmullRomOptions, CatmullRomParametrization } from './catmull-rom';
-export { catmullRomTangents, createCatmullRom, parametrizationExponent } from './catmull-rom';
+export {
+  catmullRomTangents,
+  createCatmullRom,
+  parametrizationExponent,
+  segmentNeighbourhood,
+} from './catmull-rom';
 
 export type { HelixCurve } from './helix';
 export { createHelix, helixArcLength } from './helix';
@@ -57,5 +62,17 @@ export { createHelix, helixArcLength } from './helix';
 export type { BezierMode, SplineCurve, SplineDescription, SplineType } from './spline';
 export { createSpline } from './spline';
 
-export type { CubicFamily, Geometry, MatrixForm, MatrixRow } from './matrix-form';
-export { blendingWeights, evaluateMatrixForm, matrixForm, powerCoefficients } from './matrix-form';
+export type {
+  CubicFamily,
+  Geometry,
+  MatrixForm,
+  MatrixRow,
+  SegmentGeometryOptions,
+} from './matrix-form';
+export {
+  blendingWeights,
+  evaluateMatrixForm,
+  matrixForm,
+  powerCoefficients,
+  segmentGeometry,
+} from './matrix-form';

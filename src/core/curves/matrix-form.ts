@@ -10,6 +10,7 @@
  * the tangents Tᵢ = τ(Pᵢ₊₁ − Pᵢ₋₁), which is three.js's tension convention (τ = ½ classic).
  */
 import type { Vec3 } from '../vector';
+import { catmullRomTangents, segmentNeighbourhood } from './catmull-rom';
 import type { CubicSegment } from './piecewise-cubic';
 
 export type CubicFamily = 'bezier' | 'hermite' | 'catmull-rom' | 'uniform-bspline';
@@ -154,4 +155,58 @@ export function evaluateMatrixForm(form: MatrixForm, geometry: Geometry, u: numb
   const sum = (axis: number): number =>
     geometry.reduce((total, b, j) => total + (weights[j] as number) * (b[axis] as number), 0);
   return [sum(0), sum(1), sum(2)];
+}
+
+export interface SegmentGeometryOptions {
+  readonly closed?: boolean;
+  /** Hermite: one tangent per point; when absent, Catmull-Rom tangents with `tension`. */
+  readonly tangents?: readonly Vec3[];
+  /** Hermite's derived tangents, default ½. (The Catmull-Rom B does not depend on τ; M does.) */
+  readonly tension?: number;
+}
+
+/**
+ * The geometry B of segment `segment` of a curve through or controlled by `points`, laid out as
+ * the columns of `matrixForm(family)` expect, so that Uᵀ M B is that segment of the curve the
+ * other modules build (the piecewise cubic Bézier of spline.ts, the piecewise Hermite, the
+ * uniform Catmull-Rom with three.js's end extrapolation, the uniform cubic B-spline, closed ones
+ * wrapped). Segment counts: Bézier ⌊(n − 1)/3⌋ (closed: ⌊n/3⌋), Hermite and Catmull-Rom n − 1
+ * (closed: n), B-spline n − 3 (closed: n). Null when the segment does not exist (an index out of
+ * range or too few points: a cubic segment needs the points it is made of).
+ */
+export function segmentGeometry(
+  family: CubicFamily,
+  points: readonly Vec3[],
+  segment: number,
+  options: SegmentGeometryOptions = {},
+): Geometry | null {
+  const closed = options.closed ?? false;
+  const n = points.length;
+  const at = (i: number): Vec3 => points[((i % n) + n) % n] as Vec3;
+  if (!Number.isInteger(segment) || segment < 0 || n < 2) return null;
+  switch (family) {
+    case 'bezier': {
+      const controlPoints = closed ? [...points, points[0] as Vec3] : points;
+      const start = 3 * segment;
+      if (start + 3 >= controlPoints.length) return null;
+      return controlPoints.slice(start, start + 4) as unknown as Geometry;
+    }
+    case 'hermite': {
+      if (segment >= (closed ? n : n - 1)) return null;
+      const tangents =
+        options.tangents !== undefined && options.tangents.length === n
+          ? options.tangents
+          : catmullRomTangents(points, closed, options.tension ?? 0.5);
+      const next = (segment + 1) % n;
+      return [at(segment), at(next), tangents[segment] as Vec3, tangents[next] as Vec3];
+    }
+    case 'catmull-rom':
+      if (segment >= (closed ? n : n - 1)) return null;
+      return segmentNeighbourhood(points, closed, segment);
+    case 'uniform-bspline':
+      if (closed ? n < 4 || segment >= n : segment >= n - 3) return null;
+      return [at(segment), at(segment + 1), at(segment + 2), at(segment + 3)];
+    default:
+      return null;
+  }
 }

@@ -5,11 +5,14 @@ import {
   evaluateMatrixForm,
   matrixForm,
   powerCoefficients,
+  segmentGeometry,
   type Geometry,
 } from '../../../src/core/curves/matrix-form';
+import { createSpline } from '../../../src/core/curves/spline';
+import { createPiecewiseHermite } from '../../../src/core/curves/hermite';
 import { createCubicBezier } from '../../../src/core/curves/bezier';
 import { createHermiteSegment } from '../../../src/core/curves/hermite';
-import { createCatmullRom } from '../../../src/core/curves/catmull-rom';
+import { catmullRomTangents, createCatmullRom } from '../../../src/core/curves/catmull-rom';
 import { createBSpline } from '../../../src/core/curves/bspline';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
 import { interiorSamples } from './numeric-reference';
@@ -86,6 +89,66 @@ describe('matrix form P(u) = Uᵀ M B equals the direct evaluation', () => {
         ).toBeLessThan(1e-13);
       }
     }
+  });
+});
+
+describe('segmentGeometry: B for a segment of a drawn curve', () => {
+  const check = (
+    family: 'bezier' | 'hermite' | 'catmull-rom' | 'uniform-bspline',
+    curve: { point(u: number): Vec3; breakpoints: readonly number[] },
+    points: readonly Vec3[],
+    closed: boolean,
+    tension = 0.5,
+  ): void => {
+    const m = curve.breakpoints.length - 1;
+    const form = matrixForm(family, tension);
+    for (let i = 0; i < m; i++) {
+      const b = segmentGeometry(family, points, i, { closed, tension });
+      expect(b).not.toBeNull();
+      for (const s of interiorSamples(0, 1, 5)) {
+        const direct = curve.point((i + s) / m);
+        expect(maxAbsDifference(evaluateMatrixForm(form, b as Geometry, s), direct)).toBeLessThan(
+          1e-12,
+        );
+      }
+    }
+    expect(segmentGeometry(family, points, m, { closed })).toBeNull();
+  };
+
+  it('where the curve is a piecewise cubic Bézier, B is its four control points', () => {
+    const spec = { type: 'bezier', bezier: { mode: 'piecewise-cubic' } } as const;
+    check('bezier', createSpline({ ...spec, points: path.slice(0, 4) }), path.slice(0, 4), false);
+    const seven = [...path, [6, 0, 0] as Vec3];
+    check('bezier', createSpline({ ...spec, points: seven }), seven, false);
+    check('bezier', createSpline({ ...spec, points: path, closed: true }), path, true);
+  });
+
+  it('where the curve is Hermite or uniform Catmull-Rom, open or closed, every segment matches', () => {
+    for (const closed of [false, true]) {
+      for (const tension of [0.2, 0.5]) {
+        const curve = createCatmullRom(path, { parametrization: 'uniform', tension, closed });
+        check('catmull-rom', curve, path, closed, tension);
+        const hermite = createPiecewiseHermite(
+          path,
+          catmullRomTangents(path, closed, tension),
+          closed,
+        );
+        check('hermite', hermite, path, closed, tension);
+      }
+    }
+  });
+
+  it('where the curve is a uniform cubic B-spline, open or closed, every span matches', () => {
+    for (const closed of [false, true]) {
+      check('uniform-bspline', createBSpline(path, 4, { closed }), path, closed);
+    }
+  });
+
+  it('where the segment does not exist, the geometry is null', () => {
+    expect(segmentGeometry('uniform-bspline', path.slice(0, 3), 0)).toBeNull();
+    expect(segmentGeometry('catmull-rom', path.slice(0, 1), 0)).toBeNull();
+    expect(segmentGeometry('bezier', path, -1)).toBeNull();
+    expect(segmentGeometry('hermite', path, 0.5)).toBeNull();
   });
 });
 
