@@ -197,6 +197,14 @@ describe('fitBSpline', () => {
     });
   });
 
+  it('refuses with numerically-singular when even QR has no digit left (κ ≈ 2e16)', () => {
+    const { samples } = starvedSamples(1e-5);
+    const fit = fitBSpline(samples, { order: 4, controlPoints: 12, solver: 'qr' });
+    expect(fit.ok).toBe(false);
+    if (fit.ok || fit.reason !== 'numerically-singular') throw new Error('expected singular');
+    expect(fit.conditionNumber).toBeGreaterThan(1e13);
+  });
+
   describe('duplicate times', () => {
     it('averages samples that share a time and lists them', () => {
       // A straight line sampled twice at t = 1, once above and once below it.
