@@ -139,6 +139,21 @@ describe('fitBSpline', () => {
     );
   });
 
+  it('does not depend on the order the samples come in (residuals follow the input order)', () => {
+    const order = [3, 0, 6, 2, 5, 1, 4];
+    const shuffled = order.map((j) => LECTURE_FIT_SAMPLES[j]!);
+    const sorted = expectSuccess(
+      fitBSpline(LECTURE_FIT_SAMPLES, { ...LECTURE_FIT_DEFAULTS, solver: 'qr' }),
+    );
+    const mixed = expectSuccess(fitBSpline(shuffled, { ...LECTURE_FIT_DEFAULTS, solver: 'qr' }));
+    sorted.controlPoints.forEach((b, i) =>
+      expect(maxAbsDifference(b, mixed.controlPoints[i]!)).toBeLessThan(1e-13),
+    );
+    order.forEach((j, position) =>
+      expect(mixed.residualLengths[position]!).toBeCloseTo(sorted.residualLengths[j]!, 13),
+    );
+  });
+
   it('agrees between the two solvers on well-conditioned data (the lecture example)', () => {
     const qr = expectSuccess(
       fitBSpline(LECTURE_FIT_SAMPLES, { ...LECTURE_FIT_DEFAULTS, solver: 'qr' }),
