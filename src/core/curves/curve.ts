@@ -11,7 +11,10 @@ import type { Vec3 } from '../vector';
 export interface Curve {
   /** A short name of the family, for display ("cubic Bézier", "centripetal Catmull-Rom"). */
   readonly kind: string;
-  /** P(u), u ∈ [0, 1]. Values outside are clamped to the domain. */
+  /**
+   * P(u), u ∈ [0, 1]. Values outside are clamped to the domain; u = NaN raises a RangeError in
+   * every family of this folder (the derivatives below follow the same rule).
+   */
   point(u: number): Vec3;
   /** P′(u) = dP/du, exact. */
   firstDerivative(u: number): Vec3;
