@@ -5,7 +5,7 @@
  * through the store; the view is a function of the scene and the current frame.
  */
 import type { Vec3 } from '../core/vector';
-import { defaultScene } from '../sim/default-scene';
+import { defaultScene, type SampleScene } from '../sim/default-scene';
 import type { Scene } from '../sim/scene';
 import { SceneStore } from '../sim/store';
 import { createBeadLayer, EQUAL_S_COLOR, EQUAL_U_COLOR, type BeadSet } from '../scene/bead-layer';
@@ -181,7 +181,17 @@ export async function startApp(
     const { curveId, pointIndex } = editor.selection;
     return curveId !== null && pointIndex !== null ? { curveId, index: pointIndex } : null;
   };
+  const openScene = (scene: Scene, frame: number | null): void => {
+    viewport.setCameraView(scene.view.camera);
+    playback.seek(frame ?? scene.timeline.frame);
+    editor.select({ curveId: null, objectId: null, pointIndex: null });
+  };
   const actions = {
+    openExample: (example: SampleScene) => {
+      store.commit(example.scene);
+      openScene(example.scene, null);
+      notify(`${example.title}: ${example.description}`);
+    },
     newCurve: () => {
       const added = addCurve(store.scene);
       if (added === null) {
@@ -228,11 +238,7 @@ export async function startApp(
     store,
     storage: options.storage === undefined ? safeLocalStorage() : options.storage,
     notices,
-    onLoad(scene, frame) {
-      viewport.setCameraView(scene.view.camera);
-      playback.seek(frame ?? scene.timeline.frame);
-      editor.select({ curveId: null, objectId: null, pointIndex: null });
-    },
+    onLoad: openScene,
   });
   root.classList.toggle('app--embed', sharing.embed);
 

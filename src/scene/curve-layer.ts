@@ -20,6 +20,9 @@ import {
   Vector3,
   type PerspectiveCamera,
 } from 'three';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import type { CurveSpec, Scene } from '../sim/scene';
 import { curveOf } from '../sim/build-curve';
 import type { LayerContext } from './layer';
@@ -40,11 +43,17 @@ export interface CurveLayer extends CameraAwareLayer {
   setSelectedPoint(curveId: string | null, pointIndex: number | null): void;
   /** The drawn sample count of a curve's line (for tests). */
   sampleCount(curveId: string): number;
+  /** The drawn samples of a curve's line, x y z per sample (for tests). */
+  linePositions(curveId: string): Float32Array;
 }
+
+/** The curve is drawn 3 CSS pixels wide, so it reads on a lecture-hall projector. */
+const CURVE_WIDTH_PIXELS = 3;
 
 interface CurveVisual {
   spec: CurveSpec;
-  readonly line: Line;
+  readonly line: Line2;
+  positions: Float32Array;
   polygon: Line;
   samples: number;
 }
@@ -81,7 +90,7 @@ export function createCurveLayer(): CurveLayer {
   const object = new Group();
   object.name = 'curves';
   const visuals = new Map<string, CurveVisual>();
-  const lineMaterial = new LineBasicMaterial({ color: CURVE_COLOR });
+  const lineMaterial = new LineMaterial({ color: CURVE_COLOR, linewidth: CURVE_WIDTH_PIXELS });
   const polygonMaterial = new LineBasicMaterial({
     color: POLYGON_COLOR,
     transparent: true,
@@ -152,7 +161,8 @@ export function createCurveLayer(): CurveLayer {
       if (visual === undefined) {
         visual = {
           spec,
-          line: new Line(new BufferGeometry(), lineMaterial),
+          line: new Line2(new LineGeometry(), lineMaterial),
+          positions: new Float32Array(0),
           polygon: new Line(new BufferGeometry(), polygonMaterial),
           samples: 0,
         };
@@ -165,7 +175,13 @@ export function createCurveLayer(): CurveLayer {
       }
       visual.spec = spec;
       const curvePositions = positionsOfCurve(spec);
-      setGeometry(visual.line, curvePositions);
+      visual.line.geometry.dispose();
+      const geometry = new LineGeometry();
+      // Line2 needs at least one segment; a single point has no line to draw.
+      if (curvePositions.length >= 6) geometry.setPositions(curvePositions);
+      visual.line.geometry = geometry;
+      visual.line.visible = curvePositions.length >= 6;
+      visual.positions = curvePositions;
       visual.samples = curvePositions.length / 3;
       // A closed curve's polygon closes too: LineLoop draws the last edge back to the start.
       object.remove(visual.polygon);
@@ -207,6 +223,7 @@ export function createCurveLayer(): CurveLayer {
       handlesDirty = true;
     },
     sampleCount: (curveId) => visuals.get(curveId)?.samples ?? 0,
+    linePositions: (curveId) => visuals.get(curveId)?.positions ?? new Float32Array(0),
     beforeRender(camera: PerspectiveCamera, target: Vector3) {
       const unit = screenUnit(camera, target);
       if (!handlesDirty && unit === lastUnit) return;

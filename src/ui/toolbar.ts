@@ -6,6 +6,7 @@
 import type { Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
 import { SCENE_LIMITS } from '../sim/schema';
+import { sampleScenes, type SampleScene } from '../sim/default-scene';
 import type { Panel } from './context';
 import { button, element, labelled, select } from './dom';
 import type { EditorState } from './editor-state';
@@ -21,6 +22,8 @@ import {
 } from './scene-edits';
 
 export interface ToolbarActions {
+  /** Opens a lesson's example scene (one undo step). */
+  openExample(example: SampleScene): void;
   newCurve(): void;
   undo(): void;
   redo(): void;
@@ -135,6 +138,28 @@ export function mountToolbar(
     actions.copyEmbedCode(),
   );
 
+  const examples = element('select', {
+    className: 'select',
+    attributes: {
+      'aria-label': 'Open an example scene',
+      title: 'Open an example scene (undoable)',
+    },
+    children: [
+      element('option', { text: 'Examples…', attributes: { value: '' } }),
+      ...sampleScenes.map((example) =>
+        element('option', {
+          text: example.title,
+          attributes: { value: example.id, title: example.description },
+        }),
+      ),
+    ],
+  });
+  examples.addEventListener('change', () => {
+    const example = sampleScenes.find((e) => e.id === examples.value);
+    examples.value = '';
+    if (example) actions.openExample(example);
+  });
+
   const group = (label: string, ...children: HTMLElement[]): HTMLElement =>
     element('div', {
       className: 'toolbar__group',
@@ -144,6 +169,7 @@ export function mountToolbar(
 
   root.append(
     element('h1', { className: 'toolbar__title', text: 'Motion Lab' }),
+    examples,
     group(
       'Curve',
       labelled('Curve', type, 'toolbar-curve-type'),

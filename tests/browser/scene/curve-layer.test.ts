@@ -41,16 +41,16 @@ describe('curve layer', () => {
     const scene = defaultScene();
     const spec = scene.curves[0]!;
     const { layer } = draw(scene);
-    const line = named(layer, `curve ${spec.id}`) as Line;
-    const positions = line.geometry.getAttribute('position');
+    const positions = layer.linePositions(spec.id);
     const samples = layer.sampleCount(spec.id);
-    expect(positions.count).toBe(samples);
+    expect(positions.length).toBe(samples * 3);
+    expect(named(layer, `curve ${spec.id}`)).toBeDefined();
     const curve = curveOf(spec);
     for (const i of [0, Math.floor(samples / 3), samples - 1]) {
       const p = curve.point(i / (samples - 1));
-      expect(
-        new Vector3().fromBufferAttribute(positions, i).distanceTo(new Vector3(...p)),
-      ).toBeLessThan(1e-5);
+      expect(new Vector3().fromArray(positions, i * 3).distanceTo(new Vector3(...p))).toBeLessThan(
+        1e-5,
+      );
     }
   });
 
