@@ -71,10 +71,15 @@ export function expPureUnchecked(v: Vec3): Quaternion {
 /** @internal */
 export function logUnitUnchecked(q: Quaternion): Vec3 {
   const [w, x, y, z] = q;
-  const length = vectorLength(x, y, z);
-  if (length === 0) return w < 0 ? [Math.PI, 0, 0] : [0, 0, 0];
-  const k = Math.atan2(length, w) / length;
-  return [x * k, y * k, z * k];
+  if (x === 0 && y === 0 && z === 0) return w < 0 ? [Math.PI, 0, 0] : [0, 0, 0];
+  // A vector part too short to square (below ≈1e-150) is scaled up by 2⁶⁰⁰, exactly, so that its
+  // direction keeps full precision; the unit direction is taken first, then the angle, since
+  // angle/length would overflow for subnormal lengths.
+  const k = Math.abs(x) + Math.abs(y) + Math.abs(z) < 1e-150 ? 2 ** 600 : 1;
+  const [sx, sy, sz] = [x * k, y * k, z * k];
+  const scaledLength = Math.sqrt(sx * sx + sy * sy + sz * sz);
+  const angle = Math.atan2(scaledLength / k, w);
+  return [(sx / scaledLength) * angle, (sy / scaledLength) * angle, (sz / scaledLength) * angle];
 }
 
 /**

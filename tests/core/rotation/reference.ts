@@ -5,6 +5,10 @@ import { Quaternion as ThreeQuaternion } from 'three';
 import type { Quaternion } from '../../../src/core/rotation/quaternion';
 import type { Vec3 } from '../../../src/core/vector';
 
+// Properties run from a fixed seed so the suite is deterministic; FAST_CHECK_SEED overrides it
+// to explore other inputs locally.
+fc.configureGlobal({ seed: Number(process.env.FAST_CHECK_SEED ?? 20161215), numRuns: 100 });
+
 export const toThree = (q: Quaternion): ThreeQuaternion =>
   new ThreeQuaternion(q[1], q[2], q[3], q[0]);
 export const fromThree = (q: ThreeQuaternion): Quaternion => [q.w, q.x, q.y, q.z];
@@ -39,7 +43,8 @@ export const vector = fc.tuple(
 export const normOf = (q: Quaternion): number =>
   Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
 
-export const vectorLength = (v: Vec3): number => Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+/** |v| by Math.hypot: the measure must not underflow for the tiny vectors properties generate. */
+export const vectorLength = (v: Vec3): number => Math.hypot(v[0], v[1], v[2]);
 
 /** A fixed set of well-spread unit quaternions for table-driven peer tests. */
 export const SAMPLE_QUATERNIONS: readonly Quaternion[] = [

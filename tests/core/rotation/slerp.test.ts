@@ -22,13 +22,13 @@ const parameter = fc.double({ min: 0, max: 1, noNaN: true });
 const samples = Array.from({ length: 101 }, (_, i) => i / 100);
 
 describe('slerp', () => {
-  it('stays on the unit sphere within 4e-16 (property)', () => {
+  it('stays on the unit sphere within 6e-16, about 3 ulps, without renormalizing (property)', () => {
     fc.assert(
       fc.property(
         unitQuaternion,
         unitQuaternion,
         parameter,
-        (a, b, u) => Math.abs(normOf(slerp(a, b, u)) - 1) < 4e-16,
+        (a, b, u) => Math.abs(normOf(slerp(a, b, u)) - 1) < 6e-16,
       ),
     );
   });

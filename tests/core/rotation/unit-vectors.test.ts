@@ -9,14 +9,15 @@ import { dot, maxAbsDifference as maxVectorDifference, type Vec3 } from '../../.
 import { fromThree, unitVector } from './reference';
 
 describe('fromUnitVectors', () => {
-  it('agrees with three.js setFromUnitVectors to 1e-15 away from opposite vectors (property)', () => {
+  it('agrees with three.js setFromUnitVectors to 1e-12 away from opposite vectors (property)', () => {
+    // three forms 1 + a·b directly, which loses digits as a·b → −1 (1e-13 at a·b = −0.999).
     fc.assert(
       fc.property(unitVector, unitVector, (a, b) => {
         fc.pre(dot(a, b) > -0.999);
         const peer = fromThree(
           new ThreeQuaternion().setFromUnitVectors(new Vector3(...a), new Vector3(...b)),
         );
-        return maxAbsDifference(fromUnitVectors(a, b), peer) < 1e-15;
+        return maxAbsDifference(fromUnitVectors(a, b), peer) < 1e-12;
       }),
     );
   });
