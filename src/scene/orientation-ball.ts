@@ -30,18 +30,23 @@ import {
 } from 'three';
 import type { Vec3 } from '../core/vector';
 import { circleGeometry } from './orientation-geometry';
+import { METHOD_COLORS } from './orientation-palette';
 
 /** Most frame dots and key dots drawn along the path. */
 const MAX_DOTS = 400;
 
 export interface RotationVectorBall {
   readonly group: Group;
-  /** The path (rotation vectors, radians), dots at equal frame steps, and the keys. */
+  /**
+   * The path (rotation vectors, radians), dots at equal frame steps, the keys, and a path to
+   * compare with (the slerp chain), drawn faint; null for none.
+   */
   setPath(
     path: readonly Vec3[],
     frameDots: readonly Vec3[],
     keys: readonly Vec3[],
     color: string,
+    comparison?: readonly Vec3[] | null,
   ): void;
   /** Current points, one per method shown (the object's method and the ghosts). */
   setCurrent(points: readonly { readonly r: Vec3; readonly color: string }[]): void;
@@ -101,7 +106,13 @@ export function createRotationVectorBall(): RotationVectorBall {
     ),
   );
   keyDots.count = 0;
-  group.add(pathLine, dots, keyDots);
+  const comparisonMaterial = own(
+    new LineBasicMaterial({ color: METHOD_COLORS.slerp, transparent: true, opacity: 0.4 }),
+  );
+  const comparisonLine = new Line(own(new BufferGeometry()), comparisonMaterial);
+  comparisonLine.name = 'orientation-s3-chain';
+  comparisonLine.visible = false;
+  group.add(pathLine, comparisonLine, dots, keyDots);
 
   const currentGeometry = own(new SphereGeometry(0.32, 16, 10));
   const current: Mesh[] = [];
@@ -119,11 +130,10 @@ export function createRotationVectorBall(): RotationVectorBall {
   return {
     group,
     pathLine,
-    setPath(path, frameDots, keys, color) {
-      const positions = new Float32Array(path.length * 3);
-      path.forEach((r, i) => positions.set(r, 3 * i));
-      pathLine.geometry.setAttribute('position', new BufferAttribute(positions, 3));
-      pathLine.geometry.computeBoundingSphere();
+    setPath(path, frameDots, keys, color, comparison = null) {
+      writeLine(pathLine, path);
+      comparisonLine.visible = comparison !== null;
+      if (comparison !== null) writeLine(comparisonLine, comparison);
       pathMaterial.color.set(color);
       dotMaterial.color.set(color);
       fill(dots, frameDots);
@@ -150,4 +160,11 @@ export function createRotationVectorBall(): RotationVectorBall {
       for (const thing of disposables) thing.dispose();
     },
   };
+}
+
+function writeLine(line: Line, points: readonly Vec3[]): void {
+  const positions = new Float32Array(points.length * 3);
+  points.forEach((r, i) => positions.set(r, 3 * i));
+  line.geometry.setAttribute('position', new BufferAttribute(positions, 3));
+  line.geometry.computeBoundingSphere();
 }

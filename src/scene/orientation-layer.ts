@@ -6,7 +6,8 @@
  *   lerp ghost is drawn as the sandwich product q v q* really acts for |q| ≠ 1: rotated by q/|q|
  *   and scaled by |q|², so leaving the unit sphere is seen as the ghost shrinking mid-way;
  * - the body axes on the unit sphere: traces of the x, y, z axis tips over the whole timeline
- *   for the object's method, the current axes, and the keys (orientation-sphere.ts);
+ *   for the object's method, the current axes, and the keys (orientation-sphere.ts); beside
+ *   squad or Bézier, the slerp chain through the same keys, faint, to show its corners;
  * - the quaternion path on S³ as rotation vectors in a ball of radius 2π, with dots at equal
  *   frame steps so constant speed is seen as even spacing (orientation-ball.ts).
  *
@@ -104,6 +105,8 @@ export function createOrientationLayer(): OrientationLayer {
   let scene: Scene | null = null;
   let objectId: string | null = null;
   let position: Vec3 = [0, 0, 0];
+  /** What the S³ picture is relative to: the first key, or the orientation at frame 0. */
+  let reference: Quaternion = [1, 0, 0, 0];
   const ghostStates = new Map<GhostMethod, OrientationAt>();
   let lastUnit = -1;
   let ghostsDirty = true;
@@ -121,9 +124,14 @@ export function createOrientationLayer(): OrientationLayer {
       samples = frames.map((f) => evaluateObject(next, target, f).orientation);
     }
     const keys = keyed ? spec.keys.map((k) => k.q) : [];
-    sphere.setPath(samples, keys);
+    // Beside the smooth curves, the slerp chain through the same keys, to see its corners.
+    const compare = keyed && (spec.method === 'squad' || spec.method === 'bezier');
+    const chain = compare
+      ? orientationPath(spec, 'slerp', frames)!.samples.map((s) => s.rotation)
+      : null;
+    sphere.setPath(samples, keys, chain);
 
-    const reference = keys[0] ?? samples[0] ?? [1, 0, 0, 0];
+    reference = keys[0] ?? samples[0] ?? [1, 0, 0, 0];
     const path = samples.map((q) => rotationVector(reference, q));
     const step = Math.max(1, Math.ceil(next.timeline.frames / MAX_FRAME_DOTS));
     const dots: Vec3[] = [];
@@ -138,6 +146,7 @@ export function createOrientationLayer(): OrientationLayer {
       dots,
       keys.map((q) => rotationVector(reference, q)),
       keyed ? METHOD_COLORS[spec.method] : '#1d2733',
+      chain ? chain.map((q) => rotationVector(reference, q)) : null,
     );
     placePictures(next);
   };
@@ -237,7 +246,6 @@ export function createOrientationLayer(): OrientationLayer {
         ? orientationAt(spec, at, spec.method)!.rotation
         : evaluated.orientation;
       sphere.setCurrent(current);
-      const reference = keyed ? spec.keys[0]!.q : evaluateObject(next, target, 0).orientation;
       const markers = [
         {
           r: rotationVector(reference, current),

@@ -35,8 +35,16 @@ const MAX_KEY_TIPS = 300;
 
 export interface AxisSphere {
   readonly group: Group;
-  /** The orientation at each sample of the timeline (unit quaternions) and at the keys. */
-  setPath(samples: readonly Quaternion[], keys: readonly Quaternion[]): void;
+  /**
+   * The orientation at each sample of the timeline (unit quaternions) and at the keys, and a
+   * path to compare with (the slerp chain beside squad or Bézier: its corners at the keys against
+   * their smooth turns), drawn faint; null for none.
+   */
+  setPath(
+    samples: readonly Quaternion[],
+    keys: readonly Quaternion[],
+    comparison?: readonly Quaternion[] | null,
+  ): void;
   /** The orientation now. */
   setCurrent(q: Quaternion): void;
   /** The traces of the x, y and z axis tips, unit radius, in the group's frame (tests read them). */
@@ -78,6 +86,7 @@ export function createAxisSphere(): AxisSphere {
   }
 
   const traces: Line[] = [];
+  const comparisons: Line[] = [];
   const tipDots: Mesh[] = [];
   const dotGeometry = own(new SphereGeometry(0.045, 12, 8));
   const keyGeometry = own(new SphereGeometry(0.06, 12, 8));
@@ -95,6 +104,14 @@ export function createAxisSphere(): AxisSphere {
     const trace = new Line(geometry, material);
     trace.name = `orientation-trace-${'xyz'[axis]}`;
     traces.push(trace);
+    const faint = own(new LineBasicMaterial({ color, transparent: true, opacity: 0.35 }));
+    const comparisonGeometry = own(new BufferGeometry());
+    comparisonGeometry.setAttribute('position', new BufferAttribute(new Float32Array(0), 3));
+    const comparison = new Line(comparisonGeometry, faint);
+    comparison.name = `orientation-trace-chain-${'xyz'[axis]}`;
+    comparison.visible = false;
+    comparisons.push(comparison);
+    group.add(comparison);
     const dotMaterial = own(new MeshBasicMaterial({ color }));
     const dot = new Mesh(dotGeometry, dotMaterial);
     tipDots.push(dot);
@@ -110,19 +127,12 @@ export function createAxisSphere(): AxisSphere {
   return {
     group,
     traces,
-    setPath(samples, keys) {
+    setPath(samples, keys, comparison = null) {
       traces.forEach((trace, axis) => {
-        const positions = new Float32Array(samples.length * 3);
-        samples.forEach((q, i) => {
-          tip.copy(BASIS[axis]!).applyQuaternion(toThreeQuaternion(q, rotation));
-          positions[3 * i] = tip.x;
-          positions[3 * i + 1] = tip.y;
-          positions[3 * i + 2] = tip.z;
-        });
-        const attribute = new BufferAttribute(positions, 3);
-        attribute.setUsage(DynamicDrawUsage);
-        trace.geometry.setAttribute('position', attribute);
-        trace.geometry.computeBoundingSphere();
+        writeTips(trace, samples, axis);
+        const faint = comparisons[axis]!;
+        faint.visible = comparison !== null;
+        if (comparison !== null) writeTips(faint, comparison, axis);
         const dots = keyDots[axis]!;
         dots.count = Math.min(keys.length, MAX_KEY_TIPS);
         for (let i = 0; i < dots.count; i++) {
@@ -148,4 +158,19 @@ export function createAxisSphere(): AxisSphere {
       for (const thing of disposables) thing.dispose();
     },
   };
+}
+
+/** The tips R(q)·e_axis of `samples` as the vertices of `line`. */
+function writeTips(line: Line, samples: readonly Quaternion[], axis: number): void {
+  const positions = new Float32Array(samples.length * 3);
+  samples.forEach((q, i) => {
+    tip.copy(BASIS[axis]!).applyQuaternion(toThreeQuaternion(q, rotation));
+    positions[3 * i] = tip.x;
+    positions[3 * i + 1] = tip.y;
+    positions[3 * i + 2] = tip.z;
+  });
+  const attribute = new BufferAttribute(positions, 3);
+  attribute.setUsage(DynamicDrawUsage);
+  line.geometry.setAttribute('position', attribute);
+  line.geometry.computeBoundingSphere();
 }

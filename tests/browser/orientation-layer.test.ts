@@ -186,6 +186,28 @@ describe('orientation pictures', () => {
     expect(Math.abs(long.at(-1)![1]!)).toBeGreaterThan(Math.PI);
   });
 
+  it('beside squad, the slerp chain through the same keys is drawn faint; beside slerp it is not', () => {
+    layer = createOrientationLayer();
+    const middle: Quaternion = [Math.SQRT1_2, Math.SQRT1_2, 0, 0];
+    const keys = [
+      { frame: 0, q: IDENTITY },
+      { frame: 60, q: middle },
+      { frame: FRAMES, q: Q170 },
+    ];
+    layer.update(sceneWith({ method: 'squad', keys }), 0, context);
+    const chain = layer.object.getObjectByName('orientation-trace-chain-z') as Line;
+    const squad = layer.object.getObjectByName('orientation-trace-z') as Line;
+    expect(chain.visible).toBe(true);
+    expect(layer.object.getObjectByName('orientation-s3-chain')!.visible).toBe(true);
+    // Both pass through the middle key's z tip, R_x(90°)·ẑ = −ŷ, at frame 60.
+    expect(vertices(chain)[60]!.distanceTo(new Vector3(0, -1, 0))).toBeLessThan(1e-6);
+    expect(vertices(squad)[60]!.distanceTo(new Vector3(0, -1, 0))).toBeLessThan(1e-6);
+    // Between keys they differ: the chain runs on great circles, squad bends smoothly.
+    expect(vertices(chain)[45]!.distanceTo(vertices(squad)[45]!)).toBeGreaterThan(1e-3);
+    layer.update(sceneWith({ method: 'slerp', keys }), 0, context);
+    expect(chain.visible).toBe(false);
+  });
+
   it('draws: ghosts, sphere and ball put pixels on the canvas', () => {
     layer = createOrientationLayer();
     const canvas = document.createElement('canvas');
