@@ -3,14 +3,29 @@
  * object the chain is the lecture's: frame → normalized time t = f / frames → distance fraction
  * s(t) from its distance–time function → arc length s · L → curve parameter u = G⁻¹(s · L) →
  * position P(u), tangent P′(u)/|P′(u)|, and an orientation (facing along the path, or
- * interpolated between orientation keys).
+ * interpolated between orientation keys at their frames by the object's method).
+ *
+ * Accuracy: the position is the curve's at u(s), which the arc-length parametrization gives to
+ * ≲ 1e-11 in u (build-curve.ts); the distance–time functions are exact to round-off. Everything
+ * heavy (curve, parametrization, speed function, key interpolator) is cached per scene value, so
+ * a frame costs one u(s) query, one point and one derivative per object.
  *
  * Also the curve-level pictures of the view: beads at equal Δu and at equal Δs.
  */
+import { interpolateKeys, type QuaternionKey } from '../core/rotation/interpolate-keys';
 import { arcLength, parameter, type ArcLength, type Parameter } from '../core/units';
 import { normalize, type Vec3 } from '../core/vector';
-import { curveOf, distanceTimeOf, measureOf } from './build-curve';
-import type { CurveSpec, MovingObject, Quaternion, Scene, Timeline } from './scene';
+import type { ArcLengthParametrization } from '../core/arc-length/parametrization';
+import { curveOf, distanceTimeOf, parametrizationOf } from './build-curve';
+import type {
+  CurveSpec,
+  MovingObject,
+  OrientationKey,
+  OrientationSpec,
+  Quaternion,
+  Scene,
+  Timeline,
+} from './scene';
 import { timelinePosition } from './timeline';
 
 export interface OrientationGhosts {
@@ -37,7 +52,10 @@ export interface EvaluatedObject {
   readonly speed: number;
   /** Unit quaternion [w, x, y, z] taking the object's body axes (forward +Z, up +Y) to the world. */
   readonly orientation: Quaternion;
-  /** Ghost orientations by lerp, nlerp and slerp, when the object asks for ghosts and has keys. */
+  /**
+   * Ghost orientations by lerp, nlerp and slerp, when the object asks for ghosts and has keys
+   * (lerp's not normalized: it leaves the unit sphere, which is the point of showing it).
+   */
   readonly ghosts: OrientationGhosts | null;
 }
 
@@ -82,9 +100,61 @@ export function facingRotation(forward: Vec3): Quaternion {
   return [cy * cp, cy * sp, sy * cp, -sy * sp];
 }
 
+/**
+ * u(s), exact at the ends: s ≤ 0 is u = 0 and s ≥ L is u = 1, so an object at the start or the
+ * end of its motion is exactly at the curve's first or last point (the table's inversion is
+ * within its ~1e-11 bound there, not bit-exact).
+ */
+function parameterAt(measure: ArcLengthParametrization, s: number): Parameter {
+  if (!(s > 0)) return parameter(0);
+  if (s >= measure.length) return parameter(1);
+  return measure.parameterAtArcLength(arcLength(s));
+}
+
 /** The curve of an object; a dangling curveId (only possible in unvalidated input) gives null. */
 function curveSpecOf(scene: Scene, object: MovingObject): CurveSpec | null {
   return scene.curves.find((curve) => curve.id === object.curveId) ?? null;
+}
+
+const keyCache = new WeakMap<readonly OrientationKey[], readonly QuaternionKey[]>();
+
+/** The scene's ⟨frame, q⟩ keys as the core's ⟨time, q⟩ keys, time in frames (cached per array). */
+function quaternionKeysOf(keys: readonly OrientationKey[]): readonly QuaternionKey[] {
+  let converted = keyCache.get(keys);
+  if (converted === undefined) {
+    converted = keys.map((key) => ({ time: key.frame, q: key.q }));
+    keyCache.set(keys, converted);
+  }
+  return converted;
+}
+
+/**
+ * The orientation at `frame`: in 'keys' mode with at least one key, the keys interpolated by the
+ * spec's method (core `interpolateKeys`; before the first key and after the last the end key
+ * holds), otherwise facing along the tangent (`facingRotation`). Always a unit quaternion: lerp's
+ * chord, which leaves the unit sphere, is normalized here to draw the object (the same rotation
+ * as nlerp); the raw chord is in the ghosts, where the lecture's point is shown.
+ */
+function orientationAt(spec: OrientationSpec, frame: number, tangent: Vec3): Quaternion {
+  if (spec.mode !== 'keys' || spec.keys.length === 0) return facingRotation(tangent);
+  const q = interpolateKeys(quaternionKeysOf(spec.keys), frame, spec.method, {
+    longPath: spec.longPath,
+  });
+  if (spec.method !== 'lerp') return q;
+  const norm = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  // The chord passes through 0 only between antipodal keys, which sign fixing rules out.
+  return norm > 0 ? [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm] : q;
+}
+
+function ghostsAt(spec: OrientationSpec, frame: number): OrientationGhosts | null {
+  if (!spec.ghosts || spec.mode !== 'keys' || spec.keys.length === 0) return null;
+  const keys = quaternionKeysOf(spec.keys);
+  const options = { longPath: spec.longPath };
+  return {
+    lerp: interpolateKeys(keys, frame, 'lerp', options),
+    nlerp: interpolateKeys(keys, frame, 'nlerp', options),
+    slerp: interpolateKeys(keys, frame, 'slerp', options),
+  };
 }
 
 /**
@@ -118,14 +188,15 @@ function evaluateAt(
       position: [0, 0, 0],
       tangent: FORWARD,
       speed: 0,
-      orientation: [1, 0, 0, 0],
-      ghosts: null,
+      orientation: orientationAt(object.orientation, frame, FORWARD),
+      ghosts: ghostsAt(object.orientation, frame),
     };
   }
   const curve = curveOf(spec);
-  const measure = measureOf(spec);
+  const measure = parametrizationOf(spec);
+  // s(t) of a keyed curve may leave [0, 1] between keys (an overshoot); the path ends there.
   const s = Math.min(measure.length, Math.max(0, distanceFraction * measure.length));
-  const u = measure.parameterAt(s);
+  const u = parameterAt(measure, s);
   const tangent = tangentAt(spec, u);
   const duration = timeline.frames / timeline.fps;
   return {
@@ -134,12 +205,12 @@ function evaluateAt(
     time,
     distanceFraction,
     s: arcLength(s),
-    u: parameter(u),
+    u,
     position: curve.point(u),
     tangent,
     speed: (ease.velocity(time) * measure.length) / duration,
-    orientation: facingRotation(tangent),
-    ghosts: null,
+    orientation: orientationAt(object.orientation, frame, tangent),
+    ghosts: ghostsAt(object.orientation, frame),
   };
 }
 
@@ -179,14 +250,14 @@ export function beadsOfCurve(spec: CurveSpec, count: number): Beads {
   const cached = byCount.get(count);
   if (cached !== undefined) return cached;
   const curve = curveOf(spec);
-  const measure = measureOf(spec);
+  const measure = parametrizationOf(spec);
   const steps = spec.closed ? count : count - 1;
   const equalU: Vec3[] = [];
   const equalS: Vec3[] = [];
   for (let i = 0; i < count; i++) {
     const fraction = steps > 0 ? i / steps : 0;
     equalU.push(curve.point(fraction));
-    equalS.push(curve.point(measure.parameterAt(fraction * measure.length)));
+    equalS.push(curve.point(parameterAt(measure, fraction * measure.length)));
   }
   const beads = { equalU, equalS };
   byCount.set(count, beads);

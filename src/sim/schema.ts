@@ -6,7 +6,7 @@
  *
  * What is checked beyond types: finite numbers only (JSON's `1e999` parses to Infinity), the
  * ranges and caps in `SCENE_LIMITS`, safe ids, '#rrggbb' colours, unique ids, every object's
- * `curveId` naming a curve of the scene, Hermite tangents matching the points, speed keys strictly
+ * `curveId` naming a curve of the scene, speed keys strictly
  * increasing in t within [0, 1], orientation keys strictly increasing in frame, and unit
  * quaternions (a norm within `QUATERNION_NORM_TOLERANCE` of 1 is renormalized, anything else is
  * rejected). Unknown fields are dropped, so a hand-edited extra key is harmless.
@@ -145,6 +145,8 @@ export const CurveSpecSchema = v.pipe(
     name: text(L.nameCharacters),
     type: oneOf(['polyline', 'bezier', 'hermite', 'catmull-rom', 'bspline']),
     points: list(vector, L.pointsPerCurve, 'points'),
+    // Any count: while points are added and deleted the editor may hold fewer tangents than
+    // points (createSpline derives the missing ones) or more (ignored).
     tangents: list(vector, L.pointsPerCurve, 'tangents'),
     closed: boolean,
     catmullRom: v.pipe(
@@ -159,16 +161,6 @@ export const CurveSpecSchema = v.pipe(
       v.readonly(),
     ),
     bezier: v.pipe(object({ mode: oneOf(['single', 'piecewise-cubic']) }), v.readonly()),
-  }),
-  v.rawCheck(({ dataset, addIssue }) => {
-    if (!dataset.typed) return;
-    const curve = dataset.value;
-    if (curve.tangents.length !== 0 && curve.tangents.length !== curve.points.length) {
-      addIssue({
-        message: `must be empty or have one tangent per point (${curve.points.length})`,
-        path: [objectItem(curve, 'tangents')],
-      });
-    }
   }),
   v.readonly(),
 );

@@ -162,9 +162,10 @@ describe('validateScene', () => {
     );
   });
 
-  it('requires one Hermite tangent per point or none', () => {
-    expect(firstMessage(withCurve({ type: 'hermite', tangents: [[1, 0, 0]] }))).toBe(
-      'curves[0].tangents must be empty or have one tangent per point (5)',
+  it('accepts Hermite tangents fewer than the points (the core derives the rest)', () => {
+    expect(firstMessage(withCurve({ type: 'hermite', tangents: [[1, 0, 0]] }))).toBe('valid');
+    expect(firstMessage(withCurve({ tangents: Array(1001).fill([0, 0, 0]) }))).toBe(
+      'curves[0].tangents must have at most 1000 tangents',
     );
   });
 
