@@ -58,7 +58,9 @@ export interface KeyInterpolator extends OrientationCurve {
 /**
  * Builds the interpolator of `keys` (validated: finite times and quaternions, else RangeError).
  * Keys need not be sorted (they are, stably); of keys at the same time the last one given wins
- * (a jump has no angular velocity to show). No keys: the identity at time 0. One key: that
+ * (a jump has no angular velocity to show). Keys off the unit sphere by more than a few ulps (a
+ * hand-edited link) are normalized, and a zero key stands for the identity; unit keys are used
+ * exactly as given. No keys: the identity at time 0. One key: that
  * orientation at all times, angular velocity 0. Times outside the keys are clamped to the first
  * or last key. Building is O(n) (plus the angle table, O(n) quadratures, with
  * `constantAngularSpeed`); evaluation is O(log n).
@@ -90,7 +92,7 @@ export function createKeyInterpolator(
   if (merged.length === 0) merged.push({ time: 0, q: [1, 0, 0, 0] });
   const times = merged.map((key) => key.time);
   const quaternions = fixKeySigns(
-    merged.map((key) => key.q),
+    merged.map((key) => unitKey(key.q)),
     options.longPath ?? false,
   );
   const fixedKeys = times.map((time, i) => ({ time, q: quaternions[i] as Quaternion }));
@@ -105,6 +107,14 @@ export function createKeyInterpolator(
     at: (time) => curve.at(requireFinite(time, 'time')),
     angularVelocity: (time, side) => curve.angularVelocity(requireFinite(time, 'time'), side),
   };
+}
+
+/** q itself when unit to a few ulps, else q/|q|; the zero quaternion (no direction) → identity. */
+function unitKey(q: Quaternion): Quaternion {
+  const length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (Math.abs(length - 1) <= 8 * Number.EPSILON) return q;
+  if (length === 0) return [1, 0, 0, 0];
+  return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
 }
 
 /** A per-segment evaluation: the rotation's quaternion and ω per unit of the segment's h. */

@@ -149,6 +149,21 @@ describe('interpolateKeys', () => {
     expect(rotationDifference(interpolator.at(2), a)).toBe(0);
   });
 
+  it('where a key is off the unit sphere (a hand-edited link), normalizes it; a zero key is the identity', () => {
+    const interpolator = createKeyInterpolator(
+      [
+        { time: 0, q: [2, 0, 0, 0] },
+        { time: 1, q: [0, 0, 3, 0] },
+        { time: 2, q: [0, 0, 0, 0] },
+      ],
+      'slerp',
+    );
+    expect(interpolator.at(0)).toEqual([1, 0, 0, 0]);
+    expect(interpolator.at(1)).toEqual([0, 0, 1, 0]);
+    expect(rotationDifference(interpolator.at(2), [1, 0, 0, 0])).toBe(0);
+    expect(Math.abs(normOf(interpolator.at(0.5)) - 1)).toBeLessThan(4e-16);
+  });
+
   it('where there is one key, holds it with zero angular velocity; where there are none, the identity', () => {
     const q = fromAxisAngle([0, 1, 1], radians(1));
     expect(interpolateKeys([{ time: 5, q }], 0, 'squad')).toEqual(q);
