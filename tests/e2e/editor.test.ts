@@ -43,7 +43,7 @@ async function newCurvePoints(): Promise<Vec3[]> {
 describe('drawing and editing a curve', () => {
   it('places four points where the user clicks, on the XZ work plane', async () => {
     await page.getByRole('button', { name: /Start a new curve/ }).click();
-    const box = (await page.locator('canvas').boundingBox())!;
+    const box = (await page.locator('canvas.viewport__canvas').boundingBox())!;
     const clicked: { x: number; y: number }[] = [];
     for (const [fx, fy] of CLICKS) {
       const x = box.x + fx * box.width;
@@ -177,5 +177,35 @@ describe('drawing and editing a curve', () => {
 
   it('threw no uncaught exception', () => {
     expect(uncaughtErrors(page)).toEqual([]);
+  });
+});
+
+describe('on a phone', () => {
+  it('puts the side panel below the view, fits the width, and adds a point with a tap', async () => {
+    const context = await browser.newContext({
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+    });
+    const phone = await context.newPage();
+    await phone.goto(page.url().split('#')[0]!);
+    await phone.waitForFunction(
+      () => ((window as unknown as Partial<LabWindow>).__motionLab?.frames ?? 0) > 0,
+    );
+    const view = (await phone.locator('canvas.viewport__canvas').boundingBox())!;
+    const side = (await phone.locator('#side-panel').boundingBox())!;
+    expect(side.y).toBeGreaterThanOrEqual(view.y + view.height - 1);
+    expect(view.width).toBeGreaterThan(380);
+    expect(await phone.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      391,
+    );
+
+    await phone.evaluate(() => (window as unknown as LabWindow).__motionLab.playback.pause());
+    const before = (await sceneOf(phone)).curves[0]!.points.length;
+    await phone.getByRole('button', { name: /Draw mode/ }).tap();
+    await phone.touchscreen.tap(view.x + view.width * 0.5, view.y + view.height * 0.7);
+    await expect.poll(async () => (await sceneOf(phone)).curves[0]!.points.length).toBe(before + 1);
+    expect(uncaughtErrors(phone)).toEqual([]);
+    await context.close();
   });
 });

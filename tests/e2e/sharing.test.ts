@@ -131,7 +131,7 @@ describe('sharing a scene by link', () => {
     expect(await frame.locator('[role="toolbar"]').count()).toBe(0);
     expect(await frame.locator('.side').count()).toBe(0);
     expect(await frame.getByRole('group', { name: 'Timeline' }).isVisible()).toBe(true);
-    const canvas = (await frame.locator('canvas').boundingBox())!;
+    const canvas = (await frame.locator('canvas.viewport__canvas').boundingBox())!;
     const timeline = (await frame.getByRole('group', { name: 'Timeline' }).boundingBox())!;
     const iframe = (await host.locator('iframe').boundingBox())!;
     expect(canvas.width).toBeCloseTo(iframe.width, -1);
