@@ -216,6 +216,11 @@ describe('decodeScene on broken links', () => {
     );
   });
 
+  it('NaN written into the scene text: not-json (JSON has no NaN), naming the parse error', async () => {
+    const text = sceneToJsonText(defaultScene()).replace('[-3,0,-1.5]', '[-3,NaN,-1.5]');
+    await expectError(await linkOf(text), 'not-json', /does not hold scene data/);
+  });
+
   it('a negative bead count and a fractional one: invalid, naming the field', async () => {
     const scene = defaultScene();
     const withCount = (count: number) => ({
