@@ -151,14 +151,19 @@ export function mountTimelineBar(
   );
   container.append(root);
 
+  // Playback calls this every animation frame: touch the DOM only when what it shows changes.
+  let shown = '';
   const render = (): void => {
     const { frames, fps, loop: looping } = store.scene.timeline;
     const frame = playback.frame;
-    const shown = Math.round(frame);
+    const whole = Math.round(frame);
+    const key = `${whole}|${frames}|${fps}|${looping}|${playback.playing}|${frame.toFixed(2)}`;
+    if (key === shown) return;
+    shown = key;
     scrub.max = String(frames);
-    if (scrub.value !== String(shown)) scrub.value = String(shown);
-    scrub.setAttribute('aria-valuetext', `frame ${shown} of ${frames}`);
-    readout.textContent = `Frame ${shown} / ${frames} · ${formatSeconds(frame / fps)} / ${formatSeconds(frames / fps)}`;
+    if (scrub.value !== String(whole)) scrub.value = String(whole);
+    scrub.setAttribute('aria-valuetext', `frame ${whole} of ${frames}`);
+    readout.textContent = `Frame ${whole} / ${frames} · ${formatSeconds(frame / fps)} / ${formatSeconds(frames / fps)}`;
     play.textContent = playback.playing ? '❚❚' : '▶';
     const playTitle = playback.playing ? 'Pause (Space)' : 'Play (Space)';
     play.title = playTitle;
