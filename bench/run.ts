@@ -3,9 +3,10 @@
  * its results under bench/results/. Add a suite by appending it to the list.
  */
 import { arcLengthSuite } from './arclength';
+import { appSuite } from './app';
 import type { BenchmarkSuite } from './suite';
 
-const suites: readonly BenchmarkSuite[] = [arcLengthSuite];
+const suites: readonly BenchmarkSuite[] = [arcLengthSuite, appSuite];
 
 for (const suite of suites) {
   const start = performance.now();
