@@ -13,7 +13,8 @@
  *
  * The ghosts are shown when the object's ghosts toggle is on and it has keys; the two pictures
  * whenever the object is keyed or the ghosts are on, next to each other beside the scene's curves
- * (behind a flat curve, above an upright one), at a size proportional to the scene. Paths are recomputed only when the
+ * (in front of a flat curve as the scene's camera sees it, above an upright one), at a size
+ * proportional to the scene. Paths are recomputed only when the
  * scene value changes; a frame change moves the ghosts and current markers only.
  */
 import { Group, Quaternion as ThreeQuaternion, Vector3, type PerspectiveCamera } from 'three';
@@ -167,23 +168,40 @@ export function createOrientationLayer(): OrientationLayer {
       max.fill(0);
     }
     const size = [max[0]! - min[0]!, max[1]! - min[1]!, max[2]! - min[2]!] as const;
+    const centre = [(min[0]! + max[0]!) / 2, (min[1]! + max[1]!) / 2, (min[2]! + max[2]!) / 2];
     const extent = Math.hypot(...size);
-    const radius = Math.min(2.5, Math.max(0.5, 0.1 * extent));
+    const radius = Math.min(2.5, Math.max(0.5, 0.09 * extent));
     const ballRadius = 1.15 * radius;
-    const centreX = (min[0]! + max[0]!) / 2;
-    // A flat (ground) curve: the pictures stand behind it (−z), above the ground, side by side;
-    // a curve drawn upright: they float above it. Either way they do not cover the path.
+    // The scene's camera decides the side: the pictures stand between the curves and the camera
+    // (the lower part of the view), side by side across the view. A flat (ground) curve gets them
+    // just above the ground in front of it; a curve drawn upright, above it.
+    const { position: eye, target } = next.view.camera;
+    let towardX = eye[0] - target[0];
+    let towardZ = eye[2] - target[2];
+    const horizontal = Math.hypot(towardX, towardZ);
+    if (horizontal > 1e-9) {
+      towardX /= horizontal;
+      towardZ /= horizontal;
+    } else {
+      towardX = 0;
+      towardZ = 1;
+    }
+    const reach = (Math.abs(towardX) * size[0] + Math.abs(towardZ) * size[2]) / 2;
     const flat = size[1] <= 0.5 * Math.max(size[0], size[2]);
-    const y = flat ? Math.max(min[1]!, 0) + 1.3 * ballRadius : max[1]! + 1.6 * ballRadius;
-    const z = flat ? min[2]! - 1.6 * ballRadius : (min[2]! + max[2]!) / 2;
-    sphere.group.position.set(centreX - 1.4 * ballRadius, y, z);
+    const out = flat ? reach + 1.3 * ballRadius : 0;
+    const y = flat ? Math.max(min[1]!, 0) + 1.05 * ballRadius : max[1]! + 1.7 * ballRadius;
+    const x = centre[0]! + towardX * out;
+    const z = centre[2]! + towardZ * out;
+    // Screen-right of a camera looking along −toward is (toward_z, 0, −toward_x).
+    const side = 1.5 * ballRadius;
+    sphere.group.position.set(x - towardZ * side, y, z + towardX * side);
     sphere.group.scale.setScalar(radius);
-    ball.group.position.set(centreX + 1.4 * ballRadius, y, z);
+    ball.group.position.set(x + towardZ * side, y, z - towardX * side);
     ball.group.scale.setScalar(ballRadius / (2 * Math.PI));
-    sphereLabel.setHeight(0.22 * radius);
-    sphereLabel.sprite.position.set(sphere.group.position.x, y + 1.45 * radius, z);
-    ballLabel.setHeight(0.22 * radius);
-    ballLabel.sprite.position.set(ball.group.position.x, y + 1.4 * ballRadius, z);
+    sphereLabel.setHeight(0.15 * radius);
+    sphereLabel.sprite.position.copy(sphere.group.position).setY(y + 1.3 * radius);
+    ballLabel.setHeight(0.15 * radius);
+    ballLabel.sprite.position.copy(ball.group.position).setY(y + 1.25 * ballRadius);
   };
 
   const placeGhosts = (unit: number): void => {
