@@ -20,10 +20,9 @@ import { decodeBase64Url, encodeBase64Url } from './base64url';
 import { compact } from './compact';
 import { crc32 } from './crc32';
 import { toJsonText } from './json-text';
-import { readScene } from './migrate';
-import type { Scene } from './scene';
+import { readScene, VERSION_FORMATS } from './migrate';
+import { SCENE_VERSION, type Scene } from './scene';
 import { sceneError, type SceneResult } from './scene-error';
-import { VERSION_1_TEMPLATE } from './compact';
 
 export type { SceneError, SceneErrorCode } from './scene-error';
 export type DecodeResult = SceneResult;
@@ -121,9 +120,9 @@ export async function encodeText(text: string): Promise<string> {
   return encodeBase64Url(framed);
 }
 
-/** The scene's text before compression: exact JSON of its compact form. */
+/** The scene's text before compression: exact JSON of its compact form (this version's template). */
 export const sceneToJsonText = (scene: Scene): string =>
-  toJsonText(compact(scene, VERSION_1_TEMPLATE));
+  toJsonText(compact(scene, VERSION_FORMATS[SCENE_VERSION]!.template));
 
 /** A scene as link text (base64url, no padding); `decodeScene` restores it exactly. */
 export const encodeScene = (scene: Scene): Promise<string> => encodeText(sceneToJsonText(scene));

@@ -5,8 +5,11 @@
  *
  * The defaults here are part of the link format of SCENE_VERSION 1 and are written out as
  * literals on purpose: changing `defaultScene` or `createCurveSpec` must not change what an old
- * link means. A new version that changes them adds its own template next to this one (see
- * migrate.ts), and version 1 links keep being expanded with this one.
+ * link means. So:
+ * - a new field (with a default, `v.optional(…, default)` in schema.ts) may be added to this
+ *   template with the same default: old links lack it and get exactly that default;
+ * - an existing default here never changes; a version that wants other defaults adds its own
+ *   template next to this one (see migrate.ts), and version 1 links keep this one.
  *
  * Only whole fields equal to the default (deep equality, −0 ≠ 0) are dropped, so expand(compact(x))
  * deep-equals x for every value, valid or not.
