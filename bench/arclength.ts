@@ -102,7 +102,7 @@ export const BENCHMARK_CURVES: readonly BenchmarkCurve[] = [
 const REFERENCE_GRID = 64;
 const referenceOptions = { tolerance: 1e-15, points: 10 } as const;
 
-class Reference {
+export class Reference {
   readonly grid: Float64Array;
   readonly length: number;
 

@@ -4,14 +4,14 @@
  * certain length"), built once per curve as an immutable value.
  *
  * Build: the curve's breakpoints cut [0, 1] into cells. On a cell [a, b] (t ∈ [−1, 1] maps to
- * u = m + r t) the speed |P′| is sampled at the 5 Gauss–Legendre nodes, and value and slope
- * d|P′|/du = (P′ · P″)/|P′| are taken exactly at both ends. The degree-8 polynomial matching
- * those 9 data is the speed model; its integral S(t) gives s(u) on the cell in closed form
- * (exact for polynomial speeds of degree ≤ 9, like the 5-point Gauss rule it contains). The
- * model's error is estimated by the gap, at the cell's middle, between it and the degree-6 model
- * of the 7 values alone (an error of order h⁷ against h¹⁰, so an overestimate), divided by the
- * speed there to give an error in u. A cell whose estimate exceeds 10 × `tolerance` is split into
- * as many equal parts as that order predicts (2–16), adaptively as in Guenter & Parent 1990.
+ * u = m + r t) the speed |P′| is sampled at the 7 Gauss–Legendre nodes, and value and slope
+ * d|P′|/du = (P′ · P″)/|P′| are taken exactly at both ends. The degree-10 polynomial matching
+ * those 11 data is the speed model; its integral S(t) gives s(u) on the cell in closed form.
+ * Cells start as 4 per piece between breakpoints (2 for piecewise curves). The model's error is
+ * estimated at t = −½, 0, ½ by its gap to the degree-8 model of the 9 values alone (an error of
+ * order h⁹ against h¹¹, so an overestimate), divided by the speed there to give an error in u. A
+ * cell whose estimate exceeds 3 × `tolerance` is split into as many equal parts (2–4) as that
+ * order predicts, adaptively as in Guenter & Parent 1990.
  *
  * Cusps (|P′| → 0 inside a cell: s(u) has a kink in its slope there, which no polynomial fits) are
  * found where a failing cell's speed falls at its start and rises at its end steeply enough to
@@ -22,16 +22,17 @@
  *
  * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
  * index over [0, L] finds the cell in O(1); a quintic Hermite in s built from the exact
- * du/ds = 1/|P′| and d²u/ds² = −(P′ · P″)/|P′|⁴ at the ends gives a first u, and one or two
- * Newton steps on the polynomial r S(t) = s − s₀ (chosen per cell at build time from the quintic's
- * error at the middle) finish it: quadratic convergence, no curve evaluation. Cells touching a
+ * du/ds = 1/|P′| and d²u/ds² = −(P′ · P″)/|P′|⁴ at the ends gives a first u, and 1–3 Newton
+ * steps on the polynomial r S(t) = s − s₀ (chosen per cell at build time from the quintic's error
+ * at t = −½, 0, ½) finish it: quadratic convergence, no curve evaluation. Cells touching a
  * cusp (du/ds infinite there) start from the square-root shape of s near the cusp and iterate
- * bracketed Newton on S to convergence. s(u) is one evaluation of S.
+ * bracketed Newton on S to convergence (as do the rare cells whose quintic is too rough for 3
+ * steps). s(u) is one evaluation of S.
  *
  * Error bound: |u(s) − exact| ≲ `tolerance` (default 1e-11) on every cell whose estimate above is
  * faithful, which `npm run bench` checks against an independent reference (adaptive Gauss to
  * 1e-15 plus bisection) on every benchmark curve. The length L is the sum of the cells' integrals,
- * each exact to the 5-point Gauss rule's order: relative error ~1e-15.
+ * each as accurate as the 7-point Gauss rule it contains: relative error ~1e-14.
  *
  * Degenerate input: a curve of length 0 (all control points equal) has L = 0, s(u) = 0 and
  * u(s) = 0 for every s (every u names the same point; 0 is its start). A stationary piece inside
@@ -77,10 +78,14 @@ export interface ArcLengthParametrization {
 // The speed model on t ∈ [−1, 1], computed once: data d = [f(−1), f′(−1), f(x₁) … f(x₅), f(1),
 // f′(1)] (f′ = df/dt) → monomial coefficients of S(t) = ∫₋₁ᵗ f, and the error-estimate row.
 
-const GAUSS = gaussLegendreRule(5);
+/** Gauss–Legendre nodes per cell. */
+const NODE_COUNT = 7;
+const GAUSS = gaussLegendreRule(NODE_COUNT);
 const NODES = GAUSS.nodes;
-const DATA = 9; // 5 node values + value and slope at each end
-const DEGREE = DATA; // S has degree 9 (the speed model 8)
+const DATA = NODE_COUNT + 4; // node values + value and slope at each end
+const DEGREE = DATA; // S has degree DATA (the speed model one less)
+/** Where S′ starts in a cell, after the header and S. */
+const SLOPE_OFFSET = 16 + DEGREE + 1;
 
 /** Inverse of a small dense matrix by Gauss–Jordan elimination with partial pivoting. */
 function invert(matrix: readonly (readonly number[])[]): number[][] {
@@ -136,19 +141,45 @@ const MODEL = integralMatrix([
 /** Flattened row-major (DEGREE + 1) × DATA. */
 const MODEL_FLAT = Float64Array.from(MODEL.flat());
 /** S_model(0) − S_values-only(0) as a row over the data (the slope entries of the latter are 0). */
-const ESTIMATE_ROW = (() => {
-  const valuesOnly = integralMatrix([[-1, 0], ...NODES.map((t) => [t, 0] as const), [1, 0]])[0]!;
-  const row = MODEL[0]!.slice();
-  const valueColumns = [0, 2, 3, 4, 5, 6, 7];
-  valueColumns.forEach((column, i) => (row[column]! -= valuesOnly[i]!));
-  return Float64Array.from(row);
+const ESTIMATE_POINTS = [-0.5, 0, 0.5];
+/**
+ * Rows over the data, at each t of ESTIMATE_POINTS in turn: S_model(t) − S_values-only(t), then
+ * the model's speed S′(t).
+ */
+const ESTIMATE_ROWS = (() => {
+  const valuesOnly = integralMatrix([[-1, 0], ...NODES.map((t) => [t, 0] as const), [1, 0]]);
+  const valueColumns = [0, ...NODES.map((_, i) => 2 + i), NODE_COUNT + 2];
+  const rows: number[] = [];
+  for (const t of ESTIMATE_POINTS) {
+    const gap = new Array<number>(DATA).fill(0);
+    const slope = new Array<number>(DATA).fill(0);
+    MODEL.forEach((row, k) => {
+      row.forEach((value, j) => {
+        gap[j]! += value * t ** k;
+        if (k > 0) slope[j]! += k * value * t ** (k - 1);
+      });
+    });
+    valuesOnly.forEach((row, k) => {
+      valueColumns.forEach((column, i) => (gap[column]! -= row[i]! * t ** k));
+    });
+    rows.push(...gap, ...slope);
+  }
+  return Float64Array.from(rows);
 })();
+/** Cells per piece between breakpoints to start from (a smooth cubic needs about 4). */
+const INITIAL_CELLS = 4;
 /** A cell is accepted when the estimate is at most this many times the tolerance. */
-const ACCEPT_FACTOR = 10;
+const ACCEPT_FACTOR = 3;
+/** Most equal parts a failing cell is split into (more wastes tests near a local feature). */
+const MAX_PARTS = 4;
 /** Order in h of the estimate (the values-only model's error), used to predict the split. */
-const ESTIMATE_ORDER = 7;
+const ESTIMATE_ORDER = NODE_COUNT + 2;
 
 // Build scratch, shared: a build runs to completion without re-entering itself.
+let CELL_SCRATCH = new Float64Array(64 * (16 + 2 * DATA + 1));
+let PIECE_SCRATCH = new Float64Array(16 * NODE_COUNT);
+/** Node speeds per subdivision depth: a cell's samples live until its refine returns. */
+const SPEEDS_AT_DEPTH: Float64Array[] = [];
 const DATA_SCRATCH = new Float64Array(DATA);
 const COEFFICIENT_SCRATCH = new Float64Array(DEGREE + 1);
 const GUESS_SCRATCH = new Float64Array(6);
@@ -160,6 +191,30 @@ const REGULAR = 0;
 const CUSP_AT_START = 1;
 const CUSP_AT_END = 2;
 const CUSP_AT_BOTH = 3;
+/** A regular cell whose quintic guess is too rough for a few Newton steps. */
+const ITERATE = 4;
+const MAX_NEWTON_STEPS = 3;
+
+/**
+ * Newton steps a query needs from the quintic guess, from the guess's error e at t = −½, 0, ½
+ * (known here): each step squares the error (times |S″/2S′| ≲ 10 in t), so 1 step from
+ * e ≤ 1e-8, 2 from 1e-4, 3 from 1e-3 reach ≲ 1e-13; MAX_NEWTON_STEPS + 1 means "iterate".
+ */
+function newtonStepsNeeded(
+  guess: Float64Array,
+  coefficients: Float64Array,
+  radius: number,
+  length: number,
+): number {
+  let error = 0;
+  for (let p = 0; p < ESTIMATE_POINTS.length; p++) {
+    const exact = ESTIMATE_POINTS[p] as number;
+    const sigma = (radius * horner(coefficients, 0, DEGREE, exact)) / length;
+    const e = Math.abs(horner(guess, 0, 5, sigma) - exact);
+    if (!(e <= error)) error = e;
+  }
+  return error <= 1e-8 ? 1 : error <= 1e-4 ? 2 : error <= 1e-3 ? 3 : MAX_NEWTON_STEPS + 1;
+}
 
 interface Node {
   readonly u: number;
@@ -217,8 +272,8 @@ function quinticHermite(
 
 /**
  * Build the arc-length parametrization of `curve` (method, error bound and degenerate cases in
- * the file comment). Cost: 5 first-derivative evaluations per cell tried plus P′ and P″ at each
- * cell boundary; a smooth cubic needs 4–10 cells, about 60–90 evaluations in all.
+ * the file comment). Cost: 7 first-derivative evaluations per cell tried plus P′ and P″ at each
+ * cell boundary; a smooth cubic needs 4–6 cells, about 40–70 evaluations in all.
  */
 export function createArcLengthParametrization(
   curve: Curve,
@@ -228,7 +283,7 @@ export function createArcLengthParametrization(
   if (!(tolerance > 0)) throw new RangeError(`tolerance must be positive, got ${tolerance}`);
   const builder = new Builder(curve, ACCEPT_FACTOR * tolerance, options.maxDepth ?? 40);
   builder.run();
-  return new CellTable(curve, tolerance, Float64Array.from(builder.cells), {
+  return new CellTable(curve, tolerance, CELL_SCRATCH.slice(0, builder.used), {
     points: 0,
     firstDerivatives: builder.firstDerivatives,
     secondDerivatives: builder.secondDerivatives,
@@ -247,9 +302,8 @@ class Builder {
   // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
   // [6] radius r, [7] kind, [8] Newton steps, [9…14] quintic guess t(σ), [15] unused,
   // [16…25] S coefficients (degree 9), [26…34] S′ coefficients (degree 8).
-  readonly cells: number[] = [];
-  /** Node speeds per subdivision depth: a cell's samples live until its refine returns. */
-  private readonly speedsAtDepth: Float64Array[] = [];
+  /** Numbers of CELL_SCRATCH in use. */
+  used = 0;
 
   constructor(
     private readonly curve: Curve,
@@ -258,32 +312,51 @@ class Builder {
   ) {}
 
   run(): void {
-    // First pass: the breakpoint pieces, sampled once; their Gauss lengths set the speed scale.
+    // First pass: every piece between breakpoints cut into INITIAL_CELLS equal cells (half as
+    // many for piecewise curves), all sampled first: their Gauss lengths set the speed scale.
     const breakpoints = this.curve.breakpoints;
     const pieceCount = breakpoints.length - 1;
-    const pieceSpeeds = new Float64Array(5 * Math.max(pieceCount, 0));
+    const perPiece = pieceCount <= 1 ? INITIAL_CELLS : INITIAL_CELLS / 2;
+    const count = Math.max(pieceCount, 0) * perPiece;
+    if (PIECE_SCRATCH.length < NODE_COUNT * count) {
+      PIECE_SCRATCH = new Float64Array(2 * NODE_COUNT * count);
+    }
     let estimate = 0;
     for (let i = 0; i < pieceCount; i++) {
       const a = breakpoints[i] as number;
       const b = breakpoints[i + 1] as number;
-      if (b > a) estimate += this.sample(a, b, pieceSpeeds.subarray(5 * i, 5 * i + 5));
+      if (!(b > a)) continue;
+      for (let k = 0; k < perPiece; k++) {
+        const x = a + ((b - a) * k) / perPiece;
+        const y = k + 1 === perPiece ? b : a + ((b - a) * (k + 1)) / perPiece;
+        estimate += this.sample(x, y, PIECE_SCRATCH, NODE_COUNT * (i * perPiece + k));
+      }
     }
     this.zeroSpeed = RELATIVE_SPEED_ZERO * estimate;
     for (let i = 0; i < pieceCount; i++) {
       const a = breakpoints[i] as number;
       const b = breakpoints[i + 1] as number;
       if (!(b > a)) continue;
-      const speeds = this.speeds(0);
-      speeds.set(pieceSpeeds.subarray(5 * i, 5 * i + 5));
-      this.refine(this.node(a, false, 0), this.node(b, true, b - a), 0, false);
+      let start = this.node(a, false, 0);
+      for (let k = 0; k < perPiece; k++) {
+        const end =
+          k + 1 === perPiece
+            ? this.node(b, true, (b - a) / perPiece)
+            : this.node(a + ((b - a) * (k + 1)) / perPiece, false, 0);
+        const speeds = this.speeds(0);
+        const from = NODE_COUNT * (i * perPiece + k);
+        for (let j = 0; j < NODE_COUNT; j++) speeds[j] = PIECE_SCRATCH[from + j] as number;
+        this.refine(start, end, 0, false);
+        start = end;
+      }
     }
   }
 
   private speeds(depth: number): Float64Array {
-    let buffer = this.speedsAtDepth[depth];
+    let buffer = SPEEDS_AT_DEPTH[depth];
     if (buffer === undefined) {
-      buffer = new Float64Array(5);
-      this.speedsAtDepth[depth] = buffer;
+      buffer = new Float64Array(NODE_COUNT);
+      SPEEDS_AT_DEPTH[depth] = buffer;
     }
     return buffer;
   }
@@ -294,45 +367,47 @@ class Builder {
     return nodeAt(this.curve, u, fromLeft, width);
   }
 
-  /** The 5 Gauss node speeds of [a, b] into `out`; returns the Gauss length. */
-  private sample(a: number, b: number, out: Float64Array): number {
+  /** The Gauss node speeds of [a, b] into `out`; returns the Gauss length. */
+  private sample(a: number, b: number, out: Float64Array, offset = 0): number {
     const middle = 0.5 * (a + b);
     const radius = 0.5 * (b - a);
     const weights = GAUSS.weights;
     let sum = 0;
-    for (let i = 0; i < 5; i++) {
+    for (let i = 0; i < NODE_COUNT; i++) {
       const d = this.curve.firstDerivative(middle + radius * (NODES[i] as number));
       const v = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      out[i] = v;
+      out[offset + i] = v;
       sum += (weights[i] as number) * v;
     }
-    this.firstDerivatives += 5;
+    this.firstDerivatives += NODE_COUNT;
     return radius * sum;
   }
 
-  /** Fills the data and the S coefficients of [a, b]; returns the model's u-error estimate. */
+  /** Fills the data of [a, b] (DATA_SCRATCH); returns the model's u-error estimate. */
   private fit(a: Node, b: Node, speeds: Float64Array): number {
     const data = DATA_SCRATCH;
-    const coefficients = COEFFICIENT_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
     const radius = 0.5 * (b.u - a.u);
     data[0] = a.speed;
     data[1] = radius * (a.speed > zeroSpeed ? a.rate / a.speed : a.bend);
-    for (let i = 0; i < 5; i++) data[2 + i] = speeds[i] as number;
-    data[7] = b.speed;
-    data[8] = radius * (b.speed > zeroSpeed ? b.rate / b.speed : -b.bend);
-    let gap = 0;
-    for (let j = 0; j < DATA; j++) gap += (ESTIMATE_ROW[j] as number) * (data[j] as number);
-    for (let k = 0; k <= DEGREE; k++) {
-      let c = 0;
+    for (let i = 0; i < NODE_COUNT; i++) data[2 + i] = speeds[i] as number;
+    data[NODE_COUNT + 2] = b.speed;
+    data[NODE_COUNT + 3] = radius * (b.speed > zeroSpeed ? b.rate / b.speed : -b.bend);
+    // The largest gap·r (a length) over the estimate points, over the speed there (so in u).
+    let error = 0;
+    for (let p = 0; p < ESTIMATE_POINTS.length; p++) {
+      let gap = 0;
+      let speed = 0;
+      const o = 2 * DATA * p;
       for (let j = 0; j < DATA; j++) {
-        c += (MODEL_FLAT[k * DATA + j] as number) * (data[j] as number);
+        const value = data[j] as number;
+        gap += (ESTIMATE_ROWS[o + j] as number) * value;
+        speed += (ESTIMATE_ROWS[o + DATA + j] as number) * value;
       }
-      coefficients[k] = c;
+      const estimate = speed > zeroSpeed ? Math.abs(gap * radius) / speed : Infinity;
+      if (!(estimate <= error)) error = estimate;
     }
-    // The middle speed is the 3rd Gauss node's (x₃ = 0); gap·r is a length, /speed a parameter.
-    const middleSpeed = speeds[2] as number;
-    return middleSpeed > zeroSpeed ? Math.abs(gap * radius) / middleSpeed : Infinity;
+    return error;
   }
 
   private accept(a: Node, b: Node): void {
@@ -340,13 +415,20 @@ class Builder {
     const guess = GUESS_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
     const radius = 0.5 * (b.u - a.u);
+    for (let k = 0; k <= DEGREE; k++) {
+      let c = 0;
+      for (let j = 0; j < DATA; j++) {
+        c += (MODEL_FLAT[k * DATA + j] as number) * (DATA_SCRATCH[j] as number);
+      }
+      coefficients[k] = c;
+    }
     let total = 0;
     for (let k = 0; k <= DEGREE; k++) total += coefficients[k] as number;
     const length = radius * total;
     if (!(length > 0)) return; // a stationary piece has no arc length to map
     const startCusp = !(a.speed > zeroSpeed);
     const endCusp = !(b.speed > zeroSpeed);
-    const kind = startCusp
+    let kind = startCusp
       ? endCusp
         ? CUSP_AT_BOTH
         : CUSP_AT_START
@@ -369,17 +451,33 @@ class Builder {
         guess,
         0,
       );
-      // Its error at the middle (t = 0, σ = r S(0)/length) sets the Newton steps per query:
-      // each squares the error, so 1 step from ≤ 1e-7, 2 from ≤ 1e-4, else 3.
-      const error = Math.abs(horner(guess, 0, 5, (radius * (coefficients[0] as number)) / length));
-      steps = error <= 1e-7 ? 1 : error <= 1e-4 ? 2 : 3;
+      // The Newton steps per query; a cell needing more than MAX_NEWTON_STEPS is solved by the
+      // bracketed loop instead.
+      steps = newtonStepsNeeded(guess, coefficients, radius, length);
+      if (steps > MAX_NEWTON_STEPS) kind = ITERATE;
     }
-    const cells = this.cells;
-    cells.push(a.u, b.u, 0, length, 1 / length, 0.5 * (a.u + b.u), radius, kind, steps);
-    for (let k = 0; k < 6; k++) cells.push(guess[k] as number);
-    cells.push(0);
-    for (let k = 0; k <= DEGREE; k++) cells.push(coefficients[k] as number);
-    for (let k = 1; k <= DEGREE; k++) cells.push(k * (coefficients[k] as number));
+    if (CELL_SCRATCH.length < this.used + CELL_STRIDE) {
+      const larger = new Float64Array(2 * CELL_SCRATCH.length);
+      larger.set(CELL_SCRATCH);
+      CELL_SCRATCH = larger;
+    }
+    const cells = CELL_SCRATCH;
+    const o = this.used;
+    this.used += CELL_STRIDE;
+    cells[o] = a.u;
+    cells[o + 1] = b.u;
+    cells[o + 2] = 0;
+    cells[o + 3] = length;
+    cells[o + 4] = 1 / length;
+    cells[o + 5] = 0.5 * (a.u + b.u);
+    cells[o + 6] = radius;
+    cells[o + 7] = kind;
+    cells[o + 8] = steps;
+    for (let k = 0; k < 6; k++) cells[o + 9 + k] = guess[k] as number;
+    cells[o + 15] = 0;
+    for (let k = 0; k <= DEGREE; k++) cells[o + 16 + k] = coefficients[k] as number;
+    for (let k = 1; k <= DEGREE; k++)
+      cells[o + SLOPE_OFFSET + k - 1] = k * (coefficients[k] as number);
   }
 
   /** Fit [a, b] from the samples in `speeds(depth)`; accept it or split it and recurse. */
@@ -402,7 +500,7 @@ class Builder {
     }
     // The estimate shrinks like h^ESTIMATE_ORDER: split into as many parts as that predicts.
     const predicted = Math.ceil(1.25 * Math.pow(error / this.threshold, 1 / ESTIMATE_ORDER));
-    const parts = Number.isFinite(predicted) ? Math.min(16, Math.max(2, predicted)) : 2;
+    const parts = Number.isFinite(predicted) ? Math.min(MAX_PARTS, Math.max(2, predicted)) : 2;
     let start = a;
     for (let k = 1; k <= parts; k++) {
       const end = k === parts ? b : this.node(a.u + ((b.u - a.u) * k) / parts, false, 0);
@@ -470,7 +568,7 @@ class CellTable implements ArcLengthParametrization {
       const o = i * CELL_STRIDE;
       table[o + 2] = cellStart[i] as number;
       cellStart[i + 1] = (cellStart[i] as number) + (table[o + 3] as number);
-      if (table[o + 7] !== REGULAR) cuspCells++;
+      if (table[o + 7] !== REGULAR && table[o + 7] !== ITERATE) cuspCells++;
     }
     const total = cellStart[count] as number;
     // Uniform index over [0, L]: bucket k holds the cell containing s = k·L/B, so a query walks
@@ -537,7 +635,9 @@ class CellTable implements ArcLengthParametrization {
     if (kind === REGULAR) {
       t = horner(table, o + 9, 5, sigma);
       for (let step = table[o + 8] as number; step > 0; step--) {
-        t -= (horner(table, o + 16, DEGREE, t) - target) / horner(table, o + 26, DEGREE - 1, t);
+        t -=
+          (horner(table, o + 16, DEGREE, t) - target) /
+          horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else {
@@ -567,12 +667,14 @@ function solveNearCusp(
       ? -1 + 2 * Math.sqrt(sigma)
       : kind === CUSP_AT_END
         ? 1 - 2 * Math.sqrt(1 - sigma)
-        : 2 * sigma - 1;
+        : kind === ITERATE
+          ? horner(cells, o + 9, 5, sigma)
+          : 2 * sigma - 1;
   for (let iteration = 0; iteration < 60; iteration++) {
     const f = horner(cells, o + 16, DEGREE, t) - target;
     if (f < 0) lo = t;
     else hi = t;
-    const slope = horner(cells, o + 26, DEGREE - 1, t);
+    const slope = horner(cells, o + SLOPE_OFFSET, DEGREE - 1, t);
     let next = t - f / slope;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const step = Math.abs(next - t);
