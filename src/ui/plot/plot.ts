@@ -31,6 +31,9 @@
  *   for touch); `anchor` draws a line from the handle to a point (a tangent handle). The canvas
  *   is focusable when there are handles: Tab focuses it, the arrow keys move the selected handle
  *   (Shift for larger steps) and other keys go to `onKeyDown` (Delete a key…).
+ * - The canvas carries the geometry of its last drawing as `data-plot-area` ("left top width
+ *   height", CSS pixels), `data-x-range` and `data-y-range` ("min max"), so an end-to-end test
+ *   can point at a data position on the page.
  * - Accessibility: a `<figure>` whose `<figcaption>` is the title; the canvas is `role="img"`
  *   with the title as its name and a text summary (`aria-describedby`) of the ranges and series,
  *   or the caller's own summary (`setSummary`).
@@ -311,6 +314,10 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
     if (canvas.height !== backing) canvas.height = backing;
     fitRanges();
     updateText();
+    // The geometry of this drawing, for tests and tools that point at data on the page.
+    canvas.dataset.plotArea = `${MARGIN.left} ${MARGIN.top} ${plotWidth()} ${plotHeight()}`;
+    canvas.dataset.xRange = `${xRange.min} ${xRange.max}`;
+    canvas.dataset.yRange = `${yRange.min} ${yRange.max}`;
     const context = canvas.getContext('2d');
     if (!context) return;
     context.setTransform(ratio, 0, 0, ratio, 0, 0);
