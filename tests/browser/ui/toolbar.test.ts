@@ -1,0 +1,94 @@
+// The toolbar edits the active curve through the store (undoable) and shows only the options of
+// its family: tension for Catmull-Rom, order k and clamping for B-splines.
+import { afterEach, describe, expect, it } from 'vitest';
+import { defaultScene } from '../../../src/sim/default-scene';
+import { SceneStore } from '../../../src/sim/store';
+import { EditorState } from '../../../src/ui/editor-state';
+import { activeCurveId, mountToolbar, type ToolbarActions } from '../../../src/ui/toolbar';
+
+afterEach(() => document.body.replaceChildren());
+
+const noActions: ToolbarActions = {
+  openExample: () => undefined,
+  newCurve: () => undefined,
+  undo: () => undefined,
+  redo: () => undefined,
+  insertPoint: () => undefined,
+  deletePoint: () => undefined,
+  copyLink: () => undefined,
+  copyEmbedCode: () => undefined,
+};
+
+function setUp() {
+  const store = new SceneStore(defaultScene());
+  const editor = new EditorState();
+  mountToolbar(document.body, store, editor, noActions);
+  const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+  return { store, editor, byId };
+}
+
+describe('toolbar', () => {
+  it('acts on the selected curve, else the first one', () => {
+    const scene = defaultScene();
+    expect(activeCurveId(scene, null)).toBe('curve-1');
+    expect(activeCurveId(scene, 'curve-9')).toBe('curve-1');
+    expect(activeCurveId({ ...scene, curves: [] }, null)).toBeNull();
+  });
+
+  it('switches the family as one undoable edit and shows that family’s options', () => {
+    const { store, byId } = setUp();
+    const type = byId<HTMLSelectElement>('toolbar-curve-type');
+    expect(type.value).toBe('catmull-rom-centripetal');
+    expect(byId('toolbar-tension').closest('label')!.hidden).toBe(false);
+    expect(byId('toolbar-order').closest('label')!.hidden).toBe(true);
+    type.value = 'bspline';
+    type.dispatchEvent(new Event('change'));
+    expect(store.scene.curves[0]!.type).toBe('bspline');
+    expect(store.canUndo).toBe(true);
+    expect(byId('toolbar-order').closest('label')!.hidden).toBe(false);
+    expect(byId('toolbar-tension').closest('label')!.hidden).toBe(true);
+    const order = byId<HTMLInputElement>('toolbar-order');
+    order.value = '3';
+    order.dispatchEvent(new Event('change'));
+    expect(store.scene.curves[0]!.bspline.order).toBe(3);
+    order.value = '99';
+    order.dispatchEvent(new Event('change'));
+    expect(store.scene.curves[0]!.bspline.order).toBe(3);
+    expect(order.value).toBe('3');
+  });
+
+  it('coalesces a tension drag into one undo step', () => {
+    const { store, byId } = setUp();
+    const tension = byId<HTMLInputElement>('toolbar-tension');
+    for (const value of ['0.3', '0.2', '0.1']) {
+      tension.value = value;
+      tension.dispatchEvent(new Event('input'));
+    }
+    tension.dispatchEvent(new Event('change'));
+    expect(store.scene.curves[0]!.catmullRom.tension).toBe(0.1);
+    store.undo();
+    expect(store.scene.curves[0]!.catmullRom.tension).toBe(0.5);
+    expect(store.canUndo).toBe(false);
+  });
+
+  it('closes the curve, sets the work plane and reflects draw mode and history', () => {
+    const { store, editor, byId } = setUp();
+    const closed = byId<HTMLInputElement>('toolbar-closed');
+    closed.checked = true;
+    closed.dispatchEvent(new Event('change'));
+    expect(store.scene.curves[0]!.closed).toBe(true);
+    const plane = byId<HTMLSelectElement>('toolbar-plane');
+    plane.value = 'yz';
+    plane.dispatchEvent(new Event('change'));
+    expect(store.scene.view.workPlane).toBe('yz');
+    const draw = document.querySelector('[data-test="draw"]')!;
+    expect(draw.getAttribute('aria-pressed')).toBe('false');
+    editor.setDrawMode(true);
+    expect(draw.getAttribute('aria-pressed')).toBe('true');
+    const undo = document.querySelector('button[title="Undo (Ctrl+Z)"]') as HTMLButtonElement;
+    expect(undo.disabled).toBe(false);
+    store.undo();
+    store.undo();
+    expect(undo.disabled).toBe(true);
+  });
+});
