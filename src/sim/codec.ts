@@ -50,11 +50,37 @@ type InflateResult =
   | { readonly ok: true; readonly bytes: Uint8Array }
   | { readonly ok: false; readonly reason: 'too-large' | 'not-compressed' };
 
-/** Inflate, reading chunk by chunk and cancelling as soon as the output passes `limit` bytes. */
+/**
+ * Input is fed to the decompressor this many bytes at a time, on demand. A decompressor turns a
+ * written chunk into output all at once (Chromium's does, whatever the reader wants), and deflate
+ * expands by at most 1032:1, so one step makes at most ~264 KB: the cap below is checked before
+ * a bomb can grow further.
+ */
+const INFLATE_INPUT_CHUNK = 256;
+
+/**
+ * Inflate, reading chunk by chunk and cancelling as soon as the output passes `limit` bytes. The
+ * input is a pull source of INFLATE_INPUT_CHUNK-byte slices, so the decompressor sees more input
+ * only when its output has been read: work and memory stay bounded by the limit, not by what the
+ * link would inflate to (a 2 MB link of zeros would be gigabytes).
+ */
 async function inflateRaw(bytes: Uint8Array, limit: number): Promise<InflateResult> {
-  const stream = new Blob([bytes as BlobPart])
-    .stream()
-    .pipeThrough(new DecompressionStream('deflate-raw'));
+  let offset = 0;
+  const source = new ReadableStream<Uint8Array<ArrayBuffer>>(
+    {
+      pull(controller) {
+        if (offset >= bytes.length) {
+          controller.close();
+          return;
+        }
+        const end = Math.min(bytes.length, offset + INFLATE_INPUT_CHUNK);
+        controller.enqueue(bytes.slice(offset, end));
+        offset = end;
+      },
+    },
+    { highWaterMark: 0 },
+  );
+  const stream = source.pipeThrough(new DecompressionStream('deflate-raw'));
   const reader = stream.getReader();
   const chunks: Uint8Array[] = [];
   let total = 0;
@@ -73,10 +99,10 @@ async function inflateRaw(bytes: Uint8Array, limit: number): Promise<InflateResu
     return { ok: false, reason: 'not-compressed' };
   }
   const out = new Uint8Array(total);
-  let offset = 0;
+  let at = 0;
   for (const chunk of chunks) {
-    out.set(chunk, offset);
-    offset += chunk.length;
+    out.set(chunk, at);
+    at += chunk.length;
   }
   return { ok: true, bytes: out };
 }
