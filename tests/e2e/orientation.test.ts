@@ -52,6 +52,22 @@ function readGhosts(target: Page): Promise<GhostSample | null> {
   });
 }
 
+/**
+ * Pauses at `frame` and waits until the orientation layer has drawn it: on a loaded machine with
+ * a software rasterizer, animation frames can be seconds apart.
+ */
+async function showFrame(target: Page, frame: number): Promise<void> {
+  await pauseAt(target, frame);
+  await target.waitForFunction(
+    (f) =>
+      (window as unknown as LabWindow).__motionLab.viewport.root.getObjectByName(
+        'orientation-layer',
+      )?.userData.frame === f,
+    frame,
+    { timeout: 30_000 },
+  );
+}
+
 /** Sets the selected key by axis–angle through the panel's fields. */
 async function setAxisAngle(axis: readonly number[], angle: number): Promise<void> {
   for (const [i, name] of ['x', 'y', 'z'].entries())
@@ -85,23 +101,24 @@ describe('orientation keys in the app', () => {
     [Math.cos(half), 0, Math.sin(half), 0].forEach((c, i) =>
       expect(orientation.keys[1]!.q[i]).toBeCloseTo(c, 14),
     );
-    await expect.poll(() => page.locator('.orientation-keys li').count()).toBe(2);
+    await expect
+      .poll(() => page.locator('.orientation-keys li').count(), { timeout: 30_000 })
+      .toBe(2);
   });
 
   it('plays: the slerp ghost turns at constant speed, the lerp ghost does not', async () => {
-    await pauseAt(page, 0);
+    await showFrame(page, 0);
     await page.getByRole('button', { name: 'Play (Space)' }).click();
+    // The timeline loops: sample the ghosts as drawn until enough distinct frames were seen.
     const samples: GhostSample[] = [];
-    const deadline = Date.now() + 6000;
-    while (samples.length < 12 && Date.now() < deadline) {
-      await page.waitForTimeout(150);
+    const deadline = Date.now() + 30_000;
+    while (new Set(samples.map((s) => s.frame)).size < 6 && Date.now() < deadline) {
+      await page.waitForTimeout(120);
       const sample = await readGhosts(page);
       if (sample && sample.frame > 0 && sample.frame < FRAMES) samples.push(sample);
     }
     await page.evaluate(() => (window as unknown as LabWindow).__motionLab.playback.pause());
-    expect(samples.length).toBeGreaterThanOrEqual(6);
-    const frames = samples.map((s) => s.frame);
-    expect(new Set(frames).size).toBeGreaterThanOrEqual(4);
+    expect(new Set(samples.map((s) => s.frame)).size).toBeGreaterThanOrEqual(4);
     // slerp: 170° · f / 120 at every frame drawn, i.e. equal angle increments per frame.
     for (const s of samples) expect(s.slerp).toBeCloseTo((ANGLE * s.frame) / FRAMES, 6);
     const rates = samples
@@ -117,15 +134,17 @@ describe('orientation keys in the app', () => {
   });
 
   it('the long path turns the other way round', async () => {
-    await pauseAt(page, 30);
+    await showFrame(page, 30);
     const short = await readGhosts(page);
     expect(short!.slerp).toBeCloseTo(ANGLE / 4, 6);
     await page.getByLabel('Take the long way round (q₂ → −q₂)').check();
-    await expect.poll(async () => (await readGhosts(page))!.slerp).toBeLessThan(0);
+    await expect
+      .poll(async () => (await readGhosts(page))!.slerp, { timeout: 30_000 })
+      .toBeLessThan(0);
     const long = await readGhosts(page);
     // 190° the other way: −47.5° at a quarter of the way.
     expect(long!.slerp).toBeCloseTo(-(360 - ANGLE) / 4, 6);
-    await pauseAt(page, 60);
+    await showFrame(page, 60);
     const later = await readGhosts(page);
     expect(later!.slerp).toBeLessThan(long!.slerp);
     expect((await sceneOf(page)).objects[0]!.orientation.longPath).toBe(true);
@@ -142,8 +161,10 @@ describe('orientation keys in the app', () => {
       const after = (await sceneOf(fresh)).objects[0]!.orientation;
       expect(after).toEqual(before);
       await fresh.getByRole('tab', { name: 'Orientation' }).click();
-      await expect.poll(() => fresh.locator('.orientation-keys li').count()).toBe(2);
-      await pauseAt(fresh, 30);
+      await expect
+        .poll(() => fresh.locator('.orientation-keys li').count(), { timeout: 30_000 })
+        .toBe(2);
+      await showFrame(fresh, 30);
       expect((await readGhosts(fresh))!.slerp).toBeCloseTo(-(360 - ANGLE) / 4, 6);
       expect(uncaughtErrors(fresh)).toEqual([]);
     } finally {
