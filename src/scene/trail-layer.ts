@@ -33,6 +33,8 @@ import { screenUnit } from './screen-scale';
 
 /** Cap on the dots of all trails together: ~20 000 instances draw in well under a millisecond. */
 export const MAX_TRAIL_DOTS = 20_000;
+/** Dots are the object's colour times this (0.55: dark enough to tell from the orange beads). */
+export const TRAIL_SHADE = 0.55;
 
 export interface TrailLayer extends SceneLayer {
   beforeRender(camera: PerspectiveCamera, target: Vector3): void;
@@ -99,7 +101,8 @@ export function createTrailLayer(): TrailLayer {
     let index = 0;
     for (const moving of trailed) {
       ranges.set(moving.id, { start: index, count: dotsPerObject });
-      color.set(moving.color);
+      // A darker shade of the object's colour: the dots must not be taken for the beads.
+      color.set(moving.color).multiplyScalar(TRAIL_SHADE);
       for (let i = 0; i < dotsPerObject; i++, index++) {
         const p = evaluateObject(scene, moving, i * stride).position;
         centres[index * 3] = p[0];

@@ -203,14 +203,15 @@ describe('the arc-length method panel', () => {
       const bisection = rows.find((r) => r.id === 'bisection')!;
       const guarded = rows.find((r) => r.id === 'safeguarded-newton')!;
       expect(bisection.error!).toBeLessThan(1e-12);
-      // At the cusp (s = L/2) s − s_c ∝ (u − u_c)²: an error of ε in s is √ε in u.
-      expect(guarded.error!).toBeLessThan(fraction === 0.5 ? 1e-7 : 1e-10);
+      // At the cusp (s = L/2) s − s_c ∝ (u − u_c)²: an error δs in s is √(2δs/|P″|) in u,
+      // ~1e-7 for δs ~ 1e-14.
+      expect(guarded.error!).toBeLessThan(fraction === 0.5 ? 1e-6 : 1e-10);
       expect(
         Math.abs(
           parametrization.parameterAtArcLength((fraction * parametrization.length) as never) -
             reference,
         ),
-      ).toBeLessThan(fraction === 0.5 ? 1e-7 : 1e-9);
+      ).toBeLessThan(fraction === 0.5 ? 1e-6 : 1e-9);
       const newton = rows.find((r) => r.id === 'newton-raphson')!;
       if (newton.u === null)
         expect(newton.note).toMatch(/divides by zero|left \[0, 1\]|no convergence/);

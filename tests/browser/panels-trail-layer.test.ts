@@ -1,11 +1,11 @@
 // The motion-trail layer in Chromium: one dot per frame where the object is, one draw call.
 import { describe, expect, it } from 'vitest';
-import { PerspectiveCamera, Scene as ThreeScene, Vector3, WebGLRenderer } from 'three';
+import { Color, PerspectiveCamera, Scene as ThreeScene, Vector3, WebGLRenderer } from 'three';
 import { distance } from '../../src/core/vector';
 import { createCurveSpec, createObject, createScene } from '../../src/sim/default-scene';
 import { evaluateObject } from '../../src/sim/evaluate';
 import type { Scene, SpeedSpec } from '../../src/sim/scene';
-import { createTrailLayer, MAX_TRAIL_DOTS } from '../../src/scene/trail-layer';
+import { createTrailLayer, MAX_TRAIL_DOTS, TRAIL_SHADE } from '../../src/scene/trail-layer';
 
 const context = { selectedObjectId: null, selectedCurveId: null };
 
@@ -91,7 +91,7 @@ describe('the motion trail', () => {
     layer.dispose();
   });
 
-  it('renders every dot in one draw call, coloured like the object', () => {
+  it('renders every dot in one draw call, in a dark shade of the object’s colour', () => {
     const canvas = document.createElement('canvas');
     canvas.width = 200;
     canvas.height = 200;
@@ -115,8 +115,9 @@ describe('the motion trail', () => {
     const gl = renderer.getContext();
     const pixel = new Uint8Array(4);
     gl.readPixels(x, y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    const expected = scene.objects[0]!.color; // '#rrggbb'
-    const [r, g, b] = [1, 3, 5].map((i) => parseInt(expected.slice(i, i + 2), 16));
+    // A darker shade of the object's colour (in linear light, as three.js works).
+    const expected = new Color(scene.objects[0]!.color).multiplyScalar(TRAIL_SHADE).getHexString();
+    const [r, g, b] = [0, 2, 4].map((i) => parseInt(expected.slice(i, i + 2), 16));
     // Colours go through the sRGB output transform; allow a small difference.
     expect(Math.abs(pixel[0]! - r!)).toBeLessThan(12);
     expect(Math.abs(pixel[1]! - g!)).toBeLessThan(12);

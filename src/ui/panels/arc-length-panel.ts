@@ -136,7 +136,7 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
   const speedPlot = createPlot(plotHost, {
     title: 'Speed |P′(u)| = ds/du',
     x: { label: 'u', min: 0, max: 1 },
-    y: { label: '|P′(u)|', unit: 'scene units per unit u', min: 0 },
+    y: { label: '|P′(u)|', unit: 'units / u', min: 0 },
     height: 170,
   });
   const beadNote = element(
@@ -147,13 +147,18 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
   );
 
   const tables = element('div');
+  const methodWrap = element('div', '', 'ml-table-wrap');
+  methodWrap.append(methodTable);
+  const rootWrap = element('div', '', 'ml-table-wrap');
+  rootWrap.append(rootTable);
   tables.append(
+    element('h3', 'Curve length'),
     settings,
-    methodTable,
+    methodWrap,
     explanations,
     element('h3', 'Finding u given s'),
     queryRow,
-    rootTable,
+    rootWrap,
     rootNotes,
   );
   root.append(heading, empty, plotHost, beadNote, tables);

@@ -22,11 +22,15 @@ const STYLE = `
 .ml-panel .ml-error { border-left: 4px solid #c92a2a; background: rgba(201, 42, 42, 0.08);
   padding: 0.35rem 0.5rem; margin: 0; }
 .ml-panel .ml-error:empty { display: none; }
-.ml-panel table { border-collapse: collapse; font-variant-numeric: tabular-nums; width: 100%; }
+.ml-panel table { border-collapse: collapse; font-variant-numeric: tabular-nums; width: 100%;
+  font-size: 0.78rem; }
+.ml-panel .ml-table-wrap { overflow-x: auto; max-width: 100%; }
+.ml-panel td input[type='number'] { width: 4.6em; }
 .ml-panel th, .ml-panel td { padding: 0.15rem 0.35rem; text-align: right;
   border-bottom: 1px solid rgba(128, 128, 128, 0.25); }
 .ml-panel th:first-child, .ml-panel td:first-child { text-align: left; }
-.ml-panel .ml-scroll { max-height: 16rem; overflow: auto; }
+.ml-panel .ml-scroll { max-height: 16rem; overflow: auto; max-width: 100%; }
+.ml-panel caption { caption-side: bottom; text-align: left; padding-top: 0.2rem; }
 `;
 
 export function ensurePanelStyle(): void {
