@@ -86,3 +86,10 @@ export const CHOLESKY_PIVOT_RELATIVE = 64 * Number.EPSILON;
  * the few hundred samples a fit has.
  */
 export const LEAST_SQUARES_MAX_CONDITION = 1e13;
+
+/**
+ * Absolute floor (radians) of the adaptive integration of the angle turned by a rotation path.
+ * Angles below 1e-15 rad are round-off in any quaternion; without a floor, a path whose |ω| is
+ * pure noise (lerp through the zero quaternion, |ω| ~ 1e-17/|q|) would be refined without end.
+ */
+export const ANGLE_TURNED_ABSOLUTE_TOLERANCE = 1e-15;

@@ -5,7 +5,11 @@
  * the reparametrized curve is q(A⁻¹(A_total·(t − t₀)/(t₁ − t₀))), which visits the same
  * orientations in the same order and turns by equal angles in equal times.
  */
-import { ARC_LENGTH_RELATIVE_TOLERANCE, PARAMETER_TOLERANCE } from '../tolerance';
+import {
+  ANGLE_TURNED_ABSOLUTE_TOLERANCE,
+  ARC_LENGTH_RELATIVE_TOLERANCE,
+  PARAMETER_TOLERANCE,
+} from '../tolerance';
 import type { Vec3 } from '../vector';
 import type { OrientationCurve } from './orientation-curve';
 
@@ -20,6 +24,11 @@ const WEIGHTS = [128 / 225, INNER_WEIGHT, INNER_WEIGHT, OUTER_WEIGHT, OUTER_WEIG
 
 /** Deepest bisection of one interval in the adaptive quadrature (interval ≥ 2⁻³⁰ of a segment). */
 const MAXIMUM_DEPTH = 30;
+/**
+ * Most leaves per piece between breakpoints: a safety net for speeds no tolerance can satisfy
+ * (a non-integrable spike); smooth pieces need a few dozen.
+ */
+const MAXIMUM_LEAVES_PER_PIECE = 4096;
 /** Newton steps in the inversion; each at least halves a bracket, so 60 reach any double. */
 const MAXIMUM_INVERSION_STEPS = 60;
 
@@ -61,8 +70,9 @@ const gaussLegendre = (speed: (time: number) => number, start: number, end: numb
 /**
  * A(t) by adaptive 5-point Gauss–Legendre on each piece between breakpoints (where |ω| may
  * jump): an interval is accepted when the rule on it and the sum over its halves agree within the
- * relative tolerance ARC_LENGTH_RELATIVE_TOLERANCE of the piece's angle (error O(h¹⁰) per interval
- * for a smooth speed; kinks of |ω| where ω passes through 0 are refined to MAXIMUM_DEPTH).
+ * relative tolerance ARC_LENGTH_RELATIVE_TOLERANCE of the piece's angle, or the absolute
+ * ANGLE_TURNED_ABSOLUTE_TOLERANCE (error O(h¹⁰) per interval for a smooth speed; kinks of |ω|
+ * where ω passes through 0 are refined to MAXIMUM_DEPTH, at most MAXIMUM_LEAVES_PER_PIECE leaves).
  * Units: radians. The curve's speed must be finite.
  */
 export function angleTable(curve: OrientationCurve): AngleTable {
@@ -75,12 +85,20 @@ export function angleTable(curve: OrientationCurve): AngleTable {
     const end = points[piece + 1] as number;
     if (!(end > start)) continue;
     const whole = gaussLegendre(speed, start, end);
-    const tolerance = Math.max(ARC_LENGTH_RELATIVE_TOLERANCE * Math.abs(whole), Number.MIN_VALUE);
+    const tolerance = Math.max(
+      ARC_LENGTH_RELATIVE_TOLERANCE * Math.abs(whole),
+      ANGLE_TURNED_ABSOLUTE_TOLERANCE,
+    );
+    const firstLeaf = leaves.length;
     const refine = (a: number, b: number, estimate: number, depth: number): void => {
       const c = (a + b) / 2;
       const left = gaussLegendre(speed, a, c);
       const right = gaussLegendre(speed, c, b);
-      if (depth >= MAXIMUM_DEPTH || Math.abs(left + right - estimate) <= tolerance) {
+      if (
+        depth >= MAXIMUM_DEPTH ||
+        leaves.length - firstLeaf >= MAXIMUM_LEAVES_PER_PIECE ||
+        Math.abs(left + right - estimate) <= tolerance
+      ) {
         leaves.push({ start: a, end: c, angleBefore: total });
         total += left;
         leaves.push({ start: c, end: b, angleBefore: total });

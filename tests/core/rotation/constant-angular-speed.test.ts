@@ -83,6 +83,24 @@ describe('withConstantAngularSpeed', () => {
     expect(uniform.breakpoints).toEqual([0, 4]);
   });
 
+  it('where lerp passes through the zero quaternion (long path between equal keys), the noise in |ω| does not stall the table (regression)', () => {
+    const q = keys[1]!.q;
+    const curve = createKeyInterpolator(
+      [
+        { time: 0, q: [1, 0, 0, 0] },
+        { time: 1, q },
+        { time: 2, q },
+      ],
+      'lerp',
+      { longPath: true },
+    );
+    const table = angleTable(curve);
+    expect(table.leaves.length).toBeLessThan(5000);
+    // The last segment turns by round-off only: the whole angle is the first segment's long way,
+    // plus the integrated noise (measured 1.4e-9 rad, cut off by the leaf budget).
+    expect(Math.abs(table.totalAngle - (2 * Math.PI - 1.2))).toBeLessThan(1e-8);
+  });
+
   it('where the keys are all equal (no turn), returns the curve unchanged', () => {
     const q = keys[1]!.q;
     const still = createKeyInterpolator(
