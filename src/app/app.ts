@@ -6,6 +6,7 @@
  */
 import type { Vec3 } from '../core/vector';
 import { defaultScene, type SampleScene } from '../sim/default-scene';
+import { buildHash, parseHash } from '../sim/link';
 import type { Scene } from '../sim/scene';
 import { SceneStore } from '../sim/store';
 import { createBeadLayer, EQUAL_S_COLOR, EQUAL_U_COLOR, type BeadSet } from '../scene/bead-layer';
@@ -241,23 +242,50 @@ export async function startApp(
     onLoad: openScene,
   });
   root.classList.toggle('app--embed', sharing.embed);
+  if (sharing.embed) {
+    // From a course page to the full editor, with the same scene, in a new tab.
+    const open = element('a', {
+      className: 'overlay__open',
+      text: 'Open in Motion Lab ↗',
+      attributes: {
+        target: '_blank',
+        rel: 'noopener',
+        title: 'Open this scene in the full editor',
+      },
+    });
+    const refresh = (): void => {
+      const state = parseHash(location.hash);
+      const hash =
+        state.scene === null ? '' : buildHash({ scene: state.scene, frame: state.frame });
+      open.href = location.href.split('#')[0] + hash;
+    };
+    for (const event of ['pointerdown', 'focus', 'mouseenter'])
+      open.addEventListener(event, refresh);
+    refresh();
+    viewportSlot.querySelector('.overlay')?.append(open);
+  }
 
+  // The side panel's column is reserved by the layout; its panels (which compute every
+  // arc-length method of the curve) are mounted right after the first frame is on screen.
+  let mountPanels = (): void => undefined;
   if (!sharing.embed) {
     const toolbar = toolbarSlot;
     mountToolbar(toolbar, store, editor, actions);
-    const side: SidePanel = mountSidePanel(
-      main,
-      context,
-      [
-        { id: 'arc-length', label: 'Arc length', mount: mountArcLengthPanel },
-        { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
-        { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
-        { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
-        { id: 'scene', label: 'Scene', mount: mountSceneSettings },
-      ],
-      'arc-length',
-    );
-    mountPointInspector(side.header, store, editor, actions);
+    mountPanels = () => {
+      const side: SidePanel = mountSidePanel(
+        main,
+        context,
+        [
+          { id: 'arc-length', label: 'Arc length', mount: mountArcLengthPanel },
+          { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
+          { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
+          { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
+          { id: 'scene', label: 'Scene', mount: mountSceneSettings },
+        ],
+        'arc-length',
+      );
+      mountPointInspector(side.header, store, editor, actions);
+    };
     attachEditor(viewport, store, editor, notify);
     attachKeyboard(window, {
       togglePlay: () => playback.toggle(),
@@ -363,8 +391,10 @@ export async function startApp(
 
   const autoplay = options.autoplay ?? !prefersReducedMotion();
   if (autoplay) playback.play();
-  // The first frame is drawn right away, not one animation frame later.
+  // The first frame is drawn right away, not one animation frame later; then the panels.
   tick(performance.now());
+  await new Promise((resolve) => setTimeout(resolve, 0));
+  mountPanels();
 
   return {
     get frames() {

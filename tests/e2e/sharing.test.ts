@@ -136,6 +136,9 @@ describe('sharing a scene by link', () => {
     const iframe = (await host.locator('iframe').boundingBox())!;
     expect(canvas.width).toBeCloseTo(iframe.width, -1);
     expect(canvas.height + timeline.height).toBeGreaterThan(iframe.height - 20);
+    const full = await frame.getByRole('link', { name: /Open in Motion Lab/ }).getAttribute('href');
+    expect(full).toMatch(/#s=/);
+    expect(full).not.toMatch(/embed=1/);
     await host.close();
   });
 
