@@ -23,6 +23,7 @@ import { toJsonText } from './json-text';
 import { readScene, VERSION_FORMATS } from './migrate';
 import { SCENE_VERSION, type Scene } from './scene';
 import { sceneError, type SceneResult } from './scene-error';
+import { validateScene } from './schema';
 
 export type { SceneError, SceneErrorCode } from './scene-error';
 export type DecodeResult = SceneResult;
@@ -150,8 +151,33 @@ export async function encodeText(text: string): Promise<string> {
 export const sceneToJsonText = (scene: Scene): string =>
   toJsonText(compact(scene, VERSION_FORMATS[SCENE_VERSION]!.template));
 
-/** A scene as link text (base64url, no padding); `decodeScene` restores it exactly. */
-export const encodeScene = (scene: Scene): Promise<string> => encodeText(sceneToJsonText(scene));
+/**
+ * A scene the app holds that breaks the schema (a bug upstream: the store takes any value). Its
+ * link would not open, so none is made; the message names the field.
+ */
+export class InvalidSceneError extends Error {
+  override readonly name = 'InvalidSceneError';
+  constructor(
+    message: string,
+    /** The field, e.g. "objects[0].speed.keys[0].v". */
+    readonly path: string,
+  ) {
+    super(message);
+  }
+}
+
+/**
+ * A scene as link text (base64url, no padding); `decodeScene` restores it exactly. The scene is
+ * validated first, so every link made opens: an invalid scene rejects with InvalidSceneError.
+ */
+export async function encodeScene(scene: Scene): Promise<string> {
+  const validated = validateScene(scene);
+  if (!validated.ok) {
+    const issue = validated.issues[0];
+    throw new InvalidSceneError(`The scene cannot be shared: ${issue.message}.`, issue.path);
+  }
+  return encodeText(sceneToJsonText(scene));
+}
 
 const plural = (n: number, word: string): string => `${n} ${word}${n === 1 ? '' : 's'}`;
 

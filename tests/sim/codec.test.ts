@@ -4,6 +4,7 @@ import {
   decodeScene,
   encodeScene,
   encodeText,
+  InvalidSceneError,
   MAX_LINK_CHARACTERS,
   MAX_SCENE_BYTES,
   sceneToJsonText,
@@ -75,6 +76,25 @@ describe('encodeScene / decodeScene', () => {
     );
     expect(first.length).toBeLessThanOrEqual(400);
     expect(twenty.length).toBeLessThanOrEqual(900);
+  });
+
+  it('refuses to encode an invalid scene, naming the field (such a link would not open)', async () => {
+    const base = defaultScene();
+    const object = base.objects[0]!;
+    const keys = [
+      { t: 0, s: 0, v: Infinity },
+      { t: 1, s: 1, v: null },
+    ];
+    const scene = {
+      ...base,
+      objects: [{ ...object, speed: { kind: 'keys' as const, keys, monotone: false } }],
+    };
+    await expect(encodeScene(scene)).rejects.toThrow(
+      new InvalidSceneError(
+        'The scene cannot be shared: objects[0].speed.keys[0].v must be a finite number.',
+        'objects[0].speed.keys[0].v',
+      ),
+    );
   });
 
   it('writes only base64url characters, so the text sits in a URL hash unescaped', async () => {
