@@ -119,25 +119,20 @@ export function squadControls(
     const inverse: Quaternion = [q[0], -q[1], -q[2], -q[3]];
     const next = keys[i + 1];
     const previous = keys[i - 1];
-    let toNext: Vec3 | null = next ? logUnitUnchecked(multiplyUnchecked(inverse, next)) : null;
-    let toPrevious: Vec3 | null = previous
-      ? logUnitUnchecked(multiplyUnchecked(inverse, previous))
-      : null;
-    let after = next ? (times[i + 1] as number) - (times[i] as number) : 0;
-    let before = previous ? (times[i] as number) - (times[i - 1] as number) : 0;
-    if (toNext === null && toPrevious === null) {
+    if (next === undefined && previous === undefined) {
       incoming.push(q);
       outgoing.push(q);
       continue;
     }
-    if (toNext === null) {
-      toNext = [-toPrevious![0], -toPrevious![1], -toPrevious![2]];
-      after = before;
-    }
-    if (toPrevious === null) {
-      toPrevious = [-toNext[0], -toNext[1], -toNext[2]];
-      before = after;
-    }
+    // A missing neighbour is the reflection of the other one through qᵢ, at the same interval.
+    const towardNext = next && logUnitUnchecked(multiplyUnchecked(inverse, next));
+    const towardPrevious = previous && logUnitUnchecked(multiplyUnchecked(inverse, previous));
+    const toNext: Vec3 = towardNext ?? negated(towardPrevious as Vec3);
+    const toPrevious: Vec3 = towardPrevious ?? negated(toNext);
+    const after = next
+      ? (times[i + 1] as number) - (times[i] as number)
+      : (times[i] as number) - (times[i - 1] as number);
+    const before = previous ? (times[i] as number) - (times[i - 1] as number) : after;
     const span = before + after;
     const velocity: Vec3 = [
       (toNext[0] - toPrevious[0]) / span,
@@ -167,3 +162,5 @@ export function squadControls(
   }
   return { incoming, outgoing };
 }
+
+const negated = (v: Vec3): Vec3 => [-v[0], -v[1], -v[2]];
