@@ -86,6 +86,13 @@ const ROUNDING_FLOOR = 16;
  */
 const NOISE_LEVEL = 1e-9;
 
+/**
+ * A hard budget of first-derivative evaluations per integration, so that no input (a tolerance
+ * below what the integrand's own rounding allows) can make the refinement run away; past it the
+ * current halves are kept and their difference still enters the error estimate.
+ */
+const MAX_EVALUATIONS = 200_000;
+
 function refine(
   curve: Curve,
   a: number,
@@ -108,6 +115,7 @@ function refine(
     difference <= ROUNDING_FLOOR * MACHINE_EPSILON * value ||
     (difference <= NOISE_LEVEL * value && difference >= 0.5 * parentDifference) ||
     depth <= 0 ||
+    tally.firstDerivatives >= MAX_EVALUATIONS ||
     !(m > a && b > m)
   ) {
     tally.value += value;

@@ -59,16 +59,32 @@ export function quadraticBezierArcLength(
   requireFinitePoints([p0, p1, p2], 'points');
   requireFinite(u1, 'u1');
   requireFinite(u2, 'u2');
-  const B: Vec3 = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
-  const A: Vec3 = [p2[0] - 2 * p1[0] + p0[0], p2[1] - 2 * p1[1] + p0[1], p2[2] - 2 * p1[2] + p0[2]];
+  // Length scales linearly: work at unit scale so that squares and a^{3/2} neither under- nor
+  // overflow, and scale back at the end.
+  const Braw: Vec3 = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
+  const Araw: Vec3 = [
+    p2[0] - 2 * p1[0] + p0[0],
+    p2[1] - 2 * p1[1] + p0[1],
+    p2[2] - 2 * p1[2] + p0[2],
+  ];
+  const size = Math.max(...Braw.map(Math.abs), ...Araw.map(Math.abs));
+  if (!(size > 0)) return exact(0);
+  const B: Vec3 = [Braw[0] / size, Braw[1] / size, Braw[2] / size];
+  const A: Vec3 = [Araw[0] / size, Araw[1] / size, Araw[2] / size];
+  const unit = quadraticUnitLength(A, B, u1, u2);
+  return exact(size * unit);
+}
+
+/** LEN(u₁, u₂) for P′ = 2(B + A u) with max |component| of A, B equal to 1. */
+function quadraticUnitLength(A: Vec3, B: Vec3, u1: number, u2: number): number {
   const a = A[0] * A[0] + A[1] * A[1] + A[2] * A[2];
   const b = 2 * (A[0] * B[0] + A[1] * B[1] + A[2] * B[2]);
   const c = B[0] * B[0] + B[1] * B[1] + B[2] * B[2];
   const q = (u: number): number => Math.max(0, (a * u + b) * u + c);
-  if (a === 0) return exact(2 * Math.sqrt(c) * (u2 - u1));
+  if (a === 0) return 2 * Math.sqrt(c) * (u2 - u1);
   if (a <= 1e-8 * (Math.abs(b) + c)) {
     const rule = gaussLegendreRule(24);
-    return exact(2 * integrateWithRule((u) => Math.sqrt(q(u)), u1, u2, rule));
+    return 2 * integrateWithRule((u) => Math.sqrt(q(u)), u1, u2, rule);
   }
   const cx = A[1] * B[2] - A[2] * B[1];
   const cy = A[2] * B[0] - A[0] * B[2];
@@ -80,7 +96,7 @@ export function quadraticBezierArcLength(
     const vertex = -b / (2 * a);
     const x1 = u1 - vertex;
     const x2 = u2 - vertex;
-    return exact(rootA * (x2 * Math.abs(x2) - x1 * Math.abs(x1)));
+    return rootA * (x2 * Math.abs(x2) - x1 * Math.abs(x1));
   }
   const antiderivative = (u: number): number => {
     const w = 2 * a * u + b;
@@ -88,7 +104,7 @@ export function quadraticBezierArcLength(
     const logarithm = w >= 0 ? Math.log(r + w) : Math.log(delta) - Math.log(r - w);
     return (w * Math.sqrt(q(u))) / (4 * a) + (delta / (8 * a * rootA)) * logarithm;
   };
-  return exact(2 * (antiderivative(u2) - antiderivative(u1)));
+  return 2 * (antiderivative(u2) - antiderivative(u1));
 }
 
 /** Coefficients of |P′(u)|² = A u⁴ + B u³ + C u² + D u + E (see the file comment). */

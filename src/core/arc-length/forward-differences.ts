@@ -8,9 +8,9 @@
  * first-order (linear) or higher-order interpolation between the entries.
  *
  * The higher order is the monotone piecewise cubic Hermite interpolant (Fritsch & Carlson,
- * "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17, 1980, with the
- * Fritsch–Butland harmonic-mean slopes): third order where the data are smooth, and it never
- * overshoots, so u = G⁻¹(s) stays monotone as the true inverse is.
+ * "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17, 1980): three-point slopes,
+ * limited where needed; third order where the data are smooth, and it never overshoots, so
+ * u = G⁻¹(s) stays monotone as the true inverse is.
  *
  * Error: a chord is shorter than its arc by ~κ²h³/24 (κ the curvature, h the arc), so with N
  * intervals G(1) is short by O(N⁻²): the table, not the interpolation, limits the accuracy (the
@@ -163,19 +163,36 @@ function secant(xs: readonly number[], ys: readonly number[], i: number): number
 }
 
 /**
- * Fritsch–Butland slope at entry i: the weighted harmonic mean of the neighbouring secants, 0 at
- * a local extremum; at the ends and next to a zero-width interval the one-sided secant.
+ * Slope at entry i: the three-point (Bessel) estimate, exact for quadratic data, limited as
+ * Fritsch & Carlson prescribe for monotone data: 0 where the neighbouring secants differ in sign,
+ * and at most 3× the smaller secant (their sufficient condition for a monotone cubic). At the
+ * ends the one-sided three-point estimate, limited the same way; next to a zero-width interval
+ * the plain secant.
  */
 function monotoneSlope(xs: readonly number[], ys: readonly number[], i: number): number {
   const last = xs.length - 1;
   const before = i > 0 ? secant(xs, ys, i - 1) : null;
   const after = i < last ? secant(xs, ys, i) : null;
-  if (before === null) return after ?? 0;
-  if (after === null) return before;
-  if (before * after <= 0) return 0;
+  if (before === null || after === null) {
+    // An end: extrapolate the parabola through three entries if there are three.
+    const inner = before ?? after;
+    if (inner === null) return 0;
+    const j = before === null ? i + 1 : i - 2;
+    const outer = j >= 0 && j < last ? secant(xs, ys, j) : null;
+    if (outer === null) return inner;
+    const h0 = before === null ? xs[i + 1]! - xs[i]! : xs[i]! - xs[i - 1]!;
+    const h1 = before === null ? xs[i + 2]! - xs[i + 1]! : xs[i - 1]! - xs[i - 2]!;
+    const slope = ((2 * h0 + h1) * inner - h0 * outer) / (h0 + h1);
+    return limit(slope, inner, inner);
+  }
   const h0 = (xs[i] as number) - (xs[i - 1] as number);
   const h1 = (xs[i + 1] as number) - (xs[i] as number);
-  const w0 = 2 * h1 + h0;
-  const w1 = h1 + 2 * h0;
-  return (w0 + w1) / (w0 / before + w1 / after);
+  return limit((h1 * before + h0 * after) / (h0 + h1), before, after);
+}
+
+/** Fritsch–Carlson limiter: same sign as both secants and at most 3× the smaller one. */
+function limit(slope: number, before: number, after: number): number {
+  if (before * after <= 0 || slope * before <= 0) return 0;
+  const bound = 3 * Math.min(Math.abs(before), Math.abs(after));
+  return Math.abs(slope) > bound ? Math.sign(slope) * bound : slope;
 }

@@ -44,9 +44,16 @@ export class ArcLengthFunction {
     this.firstDerivatives += minima.firstDerivatives;
     this.secondDerivatives += minima.secondDerivatives;
     this.total = this.between(start, 1);
+    this.absoluteTolerance = ARC_LENGTH_RELATIVE_TOLERANCE * this.total;
   }
 
-  /** LEN(a, b), signed, to ARC_LENGTH_RELATIVE_TOLERANCE of the curve's length. */
+  /**
+   * Once the total is known every LEN is asked to 1e-13 of it, absolutely: a short stretch next
+   * to a cusp has a tiny, rounding-dominated speed that no relative tolerance of its own reaches.
+   */
+  private absoluteTolerance = 0;
+
+  /** LEN(a, b), signed, to ARC_LENGTH_RELATIVE_TOLERANCE of LEN(u₁, 1). */
   between(a: number, b: number): number {
     const lo = Math.min(a, b);
     const hi = Math.max(a, b);
@@ -73,7 +80,7 @@ export class ArcLengthFunction {
       lo,
       hi,
       this.rule,
-      ARC_LENGTH_RELATIVE_TOLERANCE * scale,
+      Math.max(ARC_LENGTH_RELATIVE_TOLERANCE * scale, this.absoluteTolerance),
       50,
       tally,
     );
