@@ -122,6 +122,19 @@ describe('orientation panel', () => {
     expect(ui.spec().keys.map((k) => k.frame)).toEqual([0]);
   });
 
+  it('a preset clears the key selection, so no stale key is edited', () => {
+    const ui = mount();
+    ui.byText('Two keys 170° apart').click();
+    ui.root.querySelectorAll<HTMLButtonElement>('.orientation-keys button')[1]!.click();
+    ui.byText('The same, the long way round').click();
+    const pressed = [...ui.root.querySelectorAll('.orientation-keys button')].map((b) =>
+      b.getAttribute('aria-pressed'),
+    );
+    expect(pressed).toEqual(['false', 'false']);
+    expect(ui.byText('Delete selected key').disabled).toBe(true);
+    expect(ui.byLabel<HTMLInputElement>('Key frame').disabled).toBe(true);
+  });
+
   it('sets the selected key from Euler degrees and from axis–angle', () => {
     const ui = mount();
     ui.byText('Two keys 170° apart').click();

@@ -129,8 +129,9 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
       () => {
         if (!object) return;
         const frames = ctx.store.scene.timeline.frames;
-        change(() => preset.spec(frames));
         selectedFrame = null;
+        change(() => preset.spec(frames));
+        render();
         presetNote.textContent = preset.description;
         ctx.notify(`Preset: ${preset.label}`, 'info');
       },
