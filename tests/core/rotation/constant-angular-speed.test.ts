@@ -7,7 +7,8 @@ import {
 } from '../../../src/core/rotation/constant-angular-speed';
 import { createKeyInterpolator } from '../../../src/core/rotation/interpolate-keys';
 import { angleBetween } from '../../../src/core/rotation/angle-between';
-import { maxAbsDifference } from '../../../src/core/rotation/quaternion';
+import { angularVelocity } from '../../../src/core/rotation/angular-velocity';
+import { maxAbsDifference, type Quaternion } from '../../../src/core/rotation/quaternion';
 import { radians } from '../../../src/core/units';
 import { vectorLength } from './reference';
 
@@ -53,7 +54,7 @@ describe('angle table and its inverse', () => {
 
 describe('withConstantAngularSpeed', () => {
   for (const method of ['squad', 'bezier', 'slerp', 'nlerp'] as const) {
-    it(`where the curve is ${method}, the angular speed is the constant A/(t₁ − t₀) within 1e-12`, () => {
+    it(`where the curve is ${method}, |ω| is the constant A/(t₁ − t₀) within 1e-12`, () => {
       const curve = createKeyInterpolator(keys, method);
       const total = angleTable(curve).totalAngle;
       const uniform = withConstantAngularSpeed(curve);
@@ -73,6 +74,24 @@ describe('withConstantAngularSpeed', () => {
     for (const time of [0.5, 1.5, 2.5, 3.5]) {
       const step = angleBetween(uniform.at(time), uniform.at(time + 1e-4));
       expect(Math.abs(step - (total / 4) * 1e-4)).toBeLessThan(1e-13);
+    }
+  });
+
+  it('where the curve is bezier, ω agrees with a central difference of the reparametrized orientation within 1e-7', () => {
+    const uniform = withConstantAngularSpeed(createKeyInterpolator(keys, 'bezier'));
+    const step = 1e-5;
+    for (const time of [0.4, 1.3, 2.6, 3.4]) {
+      const ahead = uniform.at(time + step);
+      const behind = uniform.at(time - step);
+      const q = uniform.at(time);
+      const derivative = ahead.map(
+        (c, i) => (c - behind[i]!) / (2 * step),
+      ) as unknown as Quaternion;
+      const numeric = angularVelocity(q, derivative);
+      const w = uniform.angularVelocity(time);
+      expect(Math.hypot(w[0] - numeric[0], w[1] - numeric[1], w[2] - numeric[2])).toBeLessThan(
+        1e-7,
+      );
     }
   });
 
