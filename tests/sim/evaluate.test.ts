@@ -171,6 +171,35 @@ describe('evaluateScene', () => {
     expect(evaluateObject(dangling, dangling.objects[0]!, 30).position).toEqual([0, 0, 0]);
   });
 
+  it('moves across a repeated point (a double click) without stopping the page', () => {
+    const spec = createCurveSpec({
+      type: 'polyline',
+      points: [
+        [0, 0, 0],
+        [2, 0, 0],
+        [2, 0, 0],
+        [2, 0, 2],
+      ],
+    });
+    const scene = once(createScene({ curves: [spec], objects: [createObject(spec.id)] }));
+    const middle = evaluateScene(scene, 60).objects[0]!;
+    expect(middle.s).toBeCloseTo(2, 12);
+    expect(middle.position[0]).toBeCloseTo(2, 10);
+    expect(evaluateScene(scene, 90).objects[0]!.position[2]).toBeCloseTo(1, 10);
+  });
+
+  it('evaluates a Hermite curve holding fewer tangents than points (the rest derived)', () => {
+    const spec = createCurveSpec({
+      type: 'hermite',
+      points: defaultScene().curves[0]!.points,
+      tangents: [[1, 0, 0]],
+    });
+    const scene = createScene({ curves: [spec], objects: [createObject(spec.id)] });
+    const object = evaluateScene(scene, 40).objects[0]!;
+    expect(object.position.every(Number.isFinite)).toBe(true);
+    expect(evaluateScene(scene, 0).objects[0]!.position).toEqual(spec.points[0]);
+  });
+
   it('evaluates a scene of 128 objects on 32 curves of 50 points', () => {
     const curves = Array.from({ length: 32 }, (_, c) =>
       createCurveSpec({
