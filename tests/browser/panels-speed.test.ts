@@ -7,6 +7,7 @@ import { monotoneKeys } from '../../src/core/speed/monotone-fix';
 import { createCurveSpec, createObject, createScene } from '../../src/sim/default-scene';
 import type { SpeedSpec } from '../../src/sim/scene';
 import { SceneStore } from '../../src/sim/store';
+import { parametrizationOf } from '../../src/sim/build-curve';
 import type { AppContext, Panel } from '../../src/ui/context';
 import { mountSpeedPanel, pinPathPoint } from '../../src/ui/panels/speed-panel';
 import { plotOf, type Plot } from '../../src/ui/plot/plot';
@@ -270,6 +271,21 @@ describe('the ease-curve editor', () => {
       if (plot === plots(h.root)[0]) continue; // the editor has its own summary text
       expect(summary.textContent).toContain('Cursor at 42');
     }
+  });
+
+  it('shows v(t) in scene units per second: v · L / T', async () => {
+    const h = harness({ kind: 'parabolic', t1: 0.25, t2: 0.75 });
+    const select = h.root.querySelector('select')!;
+    select.value = 'units-per-second';
+    select.dispatchEvent(new Event('change'));
+    await nextFrame();
+    const [, velocity] = plots(h.root);
+    const curve = h.store.scene.curves[0]!;
+    const L = parametrizationOf(curve).length;
+    // v₀ = 4/3 path per timeline; the timeline lasts 60 / 30 = 2 s.
+    expect(maxOf(velocity!, 'v')).toBeCloseTo(((4 / 3) * L) / 2, 10);
+    expect(velocity!.element.textContent).toContain('v(t)');
+    expect(h.root.textContent).toContain('scene units / s');
   });
 
   it('turns on the motion trail of the object', () => {

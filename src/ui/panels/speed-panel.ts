@@ -21,6 +21,7 @@ import { formatCssEasing, parseCssEasing } from '../../core/speed/css-text';
 import type { DistanceTime } from '../../core/speed/distance-time';
 import { SPEED_PRESETS, type SpeedPreset } from '../../core/speed/presets';
 import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
+import { parametrizationOf } from '../../sim/build-curve';
 import { SCENE_LIMITS } from '../../sim/schema';
 import type { SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
@@ -63,12 +64,24 @@ const SPLIT_COLOR = '#2f9e44';
 const BACKWARD_COLOR = '#d9480f';
 const DRAG_GESTURE = 'speed-editor-drag';
 
-export type VelocityUnit = 'path-per-frame' | 'path-per-second';
+export type VelocityUnit = 'path-per-frame' | 'path-per-second' | 'units-per-second';
 
 const UNIT_LABELS: Record<VelocityUnit, { v: string; a: string }> = {
   'path-per-frame': { v: 'path / frame', a: 'path / frame²' },
   'path-per-second': { v: 'path / s', a: 'path / s²' },
+  'units-per-second': { v: 'scene units / s', a: 'scene units / s²' },
 };
+
+/** L, the length of the object's path in scene units (0 when its curve is missing or empty). */
+function pathLength(scene: Scene, object: MovingObject): number {
+  const curve = scene.curves.find((c) => c.id === object.curveId);
+  if (!curve || curve.points.length < 2) return 0;
+  try {
+    return parametrizationOf(curve).length;
+  } catch {
+    return 0;
+  }
+}
 
 /** The object the panel edits: the selected one, else the first. */
 function editedObject(scene: Scene, context: AppContext): MovingObject | null {
@@ -549,7 +562,7 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
       return;
     }
     drawEditor(spec, ease, F);
-    drawLinked(ease, F, scene.timeline.fps);
+    drawLinked(ease, F, scene.timeline.fps, pathLength(scene, object));
     drawKeyRow(spec, F);
     drawWarning(spec, F);
     setCursor(context.getFrame());
@@ -655,12 +668,17 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     );
   }
 
-  function drawLinked(ease: DistanceTime, F: number, fps: number): void {
+  function drawLinked(ease: DistanceTime, F: number, fps: number, length: number): void {
     const times = sampleTimes(ease.breakpoints);
-    // v(t) is per unit of normalized time: divide by the duration in the chosen time unit.
+    // v(t) is per unit of normalized time: divide by the duration in the chosen time unit, and
+    // multiply by the path length L for scene units (the object's speed is v · L / T).
     const duration = unit === 'path-per-frame' ? F : F / fps;
-    const v: PlotPoint[] = times.map((t) => [t * F, ease.velocity(t) / duration]);
-    const a: PlotPoint[] = times.map((t) => [t * F, ease.acceleration(t) / (duration * duration)]);
+    const distance = unit === 'units-per-second' ? length : 1;
+    const v: PlotPoint[] = times.map((t) => [t * F, (ease.velocity(t) * distance) / duration]);
+    const a: PlotPoint[] = times.map((t) => [
+      t * F,
+      (ease.acceleration(t) * distance) / (duration * duration),
+    ]);
     // Vertical tangents of a CSS ease give ±Infinity: the plot breaks the line there.
     velocityPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].v });
     accelerationPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].a });
