@@ -10,6 +10,7 @@ import { toJsonText } from './json-text';
 import { readScene } from './migrate';
 import type { Scene } from './scene';
 import type { SceneError } from './scene-error';
+import { validateScene } from './schema';
 
 /** The part of the Web Storage interface used here. */
 export type SceneStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
@@ -32,14 +33,16 @@ export type LoadResult =
     };
 
 /**
- * Save `scene` as the last good one. Returns false (never throws) when the storage refuses: full,
- * disabled, or blocked in a sandboxed iframe — the link still holds the scene.
+ * Save `scene` as the last good one. Returns false (never throws) when the scene breaks the
+ * schema (a bug upstream: it is not good, and the one saved before is kept) or when the storage
+ * refuses: full, disabled, or blocked in a sandboxed iframe — the link still holds the scene.
  */
 export function saveLastGoodScene(
   storage: SceneStorage,
   scene: Scene,
   key = LAST_GOOD_SCENE_KEY,
 ): boolean {
+  if (!validateScene(scene).ok) return false;
   try {
     storage.setItem(key, toJsonText(scene));
     return true;

@@ -54,6 +54,14 @@ describe('last good scene', () => {
     );
   });
 
+  it('does not save an invalid scene, keeping the good one saved before', () => {
+    const storage = memoryStorage();
+    saveLastGoodScene(storage, defaultScene());
+    const broken = { ...defaultScene(), timeline: { ...defaultScene().timeline, fps: 0 } };
+    expect(saveLastGoodScene(storage, broken)).toBe(false);
+    expect(loadLastGoodScene(storage)).toEqual({ ok: true, scene: defaultScene() });
+  });
+
   it('a first visit (nothing stored) gives the default scene and no message', () => {
     expect(loadLastGoodScene(memoryStorage())).toEqual({
       ok: false,
