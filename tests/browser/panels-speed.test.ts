@@ -9,7 +9,7 @@ import type { SpeedSpec } from '../../src/sim/scene';
 import { SceneStore } from '../../src/sim/store';
 import { parametrizationOf } from '../../src/sim/build-curve';
 import type { AppContext, Panel } from '../../src/ui/context';
-import { mountSpeedPanel, pinPathPoint } from '../../src/ui/panels/speed-panel';
+import { mountSpeedPanel, pinPathParameter, pinPathPoint } from '../../src/ui/panels/speed-panel';
 import { plotOf, type Plot } from '../../src/ui/plot/plot';
 
 interface Harness {
@@ -259,6 +259,16 @@ describe('the ease-curve editor', () => {
     const curve = generalDistanceTime(spec.keys);
     expect(curve.position(0.75)).toBeCloseTo(0.9, 12);
     expect(curve.position(0.25)).toBeCloseTo(pinned.s, 12);
+    // A point picked in 3D by its curve parameter: the pin's distance is G(u) / L.
+    const spline = h.store.scene.curves[0]!;
+    const measure = parametrizationOf(spline);
+    pinPathParameter(h.store, h.store.scene.objects[0]!.id, 30, 0.5);
+    spec = speedOf(h);
+    if (spec.kind !== 'keys') throw new Error('keys expected');
+    expect(spec.keys.find((k) => k.t === 0.5)!.s).toBeCloseTo(
+      measure.arcLengthAt(0.5 as never) / measure.length,
+      12,
+    );
   });
 
   it('moves the current-frame cursor of all three plots with the shared frame', async () => {

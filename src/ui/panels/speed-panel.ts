@@ -21,6 +21,7 @@ import { formatCssEasing, parseCssEasing } from '../../core/speed/css-text';
 import type { DistanceTime } from '../../core/speed/distance-time';
 import { SPEED_PRESETS, type SpeedPreset } from '../../core/speed/presets';
 import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
+import { parameter } from '../../core/units';
 import { parametrizationOf } from '../../sim/build-curve';
 import { SCENE_LIMITS } from '../../sim/schema';
 import type { SceneStore } from '../../sim/store';
@@ -100,6 +101,27 @@ export function pinPathPoint(
   fraction: number,
 ): void {
   store.update((scene) => pinSpeedKey(scene, objectId, frame, fraction));
+}
+
+/**
+ * The same for a point picked on the path by its curve parameter u (what a 3D pick gives): the
+ * fraction is the arc length G(u) over the path length L. Does nothing when the object or its
+ * curve is missing or the curve has no length.
+ */
+export function pinPathParameter(
+  store: SceneStore,
+  objectId: string,
+  frame: number,
+  u: number,
+): void {
+  const scene = store.scene;
+  const object = scene.objects.find((o) => o.id === objectId);
+  const curve = object && scene.curves.find((c) => c.id === object.curveId);
+  if (!curve || curve.points.length < 2 || !Number.isFinite(u)) return;
+  const parametrization = parametrizationOf(curve);
+  if (!(parametrization.length > 0)) return;
+  const s = parametrization.arcLengthAt(parameter(Math.min(1, Math.max(0, u))));
+  pinPathPoint(store, objectId, frame, s / parametrization.length);
 }
 
 /** Samples of f over [0, 1] with both sides of every breakpoint (a jump is drawn vertical). */
