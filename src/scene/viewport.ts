@@ -156,7 +156,9 @@ export class Viewport {
   setCameraView(view: CameraView): void {
     toVector3(view.position, this.camera.position);
     toVector3(view.target, this.controls.target);
-    this.controls.update();
+    // lookAt, not controls.update(): the orbit's spherical round trip would move the camera by
+    // an ulp, and the scene (and its link) would no longer hold exactly the camera it was opened with.
+    this.camera.lookAt(this.controls.target);
     this.requestRender();
   }
 

@@ -22,7 +22,7 @@ let link = '';
 const SIZE = { width: 1000, height: 680 };
 
 async function open(on: BrowserContext, url: string): Promise<Page> {
-  const opened = await on.newPage({ viewport: SIZE });
+  const opened = await on.newPage();
   await opened.goto(url);
   await opened.waitForFunction(
     () => ((window as unknown as Partial<LabWindow>).__motionLab?.frames ?? 0) > 0,
@@ -122,7 +122,7 @@ describe('sharing a scene by link', () => {
     expect(code).toMatch(/embed=1/);
     expect(code).toMatch(/width="800" height="500"/);
 
-    const host = await context.newPage({ viewport: { width: 900, height: 600 } });
+    const host = await browser.newPage({ viewport: { width: 900, height: 600 } });
     await host.setContent(`<!doctype html><title>Course page</title><h1>Lecture 4</h1>${code}`);
     const frame = host.frames().find((f) => f !== host.mainFrame())!;
     await frame.waitForFunction(
