@@ -614,7 +614,8 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
       return;
     }
     if (event.key === 'n' || event.key === 'p') {
-      // Cycle through the handles without a pointer.
+      // Cycle through the handles without a pointer (and keep the key from the app's shortcuts).
+      event.preventDefault();
       const index = handles.findIndex((h) => h.id === (selected?.id ?? ''));
       const step = event.key === 'n' ? 1 : -1;
       const next = handles[(index + step + handles.length) % handles.length]!;
