@@ -3,8 +3,8 @@
 // reproduces. Every decode must return a result (no exception, no unhandled rejection) and none
 // may take more than 50 ms. Scheduling noise on a shared machine (a GC pause, another process)
 // is not the decoder's cost: a typical decode takes 1–2 ms, and pauses of 20–50 ms were seen even
-// for inputs rejected without any work, so an input slower than RETIME_ABOVE is timed twice more
-// and its fastest run counts. The maximum of those is what is asserted and printed.
+// for inputs rejected without any work, so an input slower than RETIME_ABOVE is timed again (up
+// to four times, until one run is fast) and its fastest run counts. The maximum of those is what is asserted and printed.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { decodeScene, encodeScene, sceneToJsonText } from '../../src/sim/codec';
@@ -103,7 +103,9 @@ describe('decodeScene fuzz', () => {
       if (code === 'ok') expect(originals.has(decoded.scene)).toBe(true);
       if (ms > RETIME_ABOVE) {
         retimed++;
-        for (let k = 0; k < 2; k++) ms = Math.min(ms, (await timedDecode(text)).ms);
+        for (let k = 0; k < 4 && ms > RETIME_ABOVE; k++) {
+          ms = Math.min(ms, (await timedDecode(text)).ms);
+        }
       }
       slowest = Math.max(slowest, ms);
       counts.set(code, (counts.get(code) ?? 0) + 1);
