@@ -4,7 +4,8 @@
 // may take more than 50 ms. Scheduling noise on a shared machine (a GC pause, another process)
 // is not the decoder's cost: a typical decode takes 1–2 ms, and pauses of 20–50 ms were seen even
 // for inputs rejected without any work, so an input slower than RETIME_ABOVE is timed again (up
-// to four times, until one run is fast) and its fastest run counts. The maximum of those is what is asserted and printed.
+// to four times, until one run is fast) and its fastest run counts. The maximum of those is what
+// is asserted and printed.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { decodeScene, encodeScene, sceneToJsonText } from '../../src/sim/codec';
