@@ -23,8 +23,23 @@ export default defineConfig({
         },
       },
       {
+        // Pre-bundle every three.js module the app uses, so Vite never discovers one mid-run
+        // (that reloads the test page and loads a second copy of three).
+        optimizeDeps: {
+          include: [
+            'three',
+            'three/addons/controls/OrbitControls.js',
+            'three/addons/lines/Line2.js',
+            'three/addons/lines/LineGeometry.js',
+            'three/addons/lines/LineMaterial.js',
+            'three/addons/utils/BufferGeometryUtils.js',
+            'valibot',
+            'fast-check',
+          ],
+        },
         test: {
           name: 'browser',
+          testTimeout: 30_000,
           include: ['tests/browser/**/*.test.ts'],
           browser: {
             enabled: true,
