@@ -104,6 +104,32 @@ describe('the fitting panel', () => {
     expect(text).toContain('control point');
   });
 
+  it('shows the normal equations failing on ill-conditioned samples where QR still fits', async () => {
+    const h = harness();
+    buttonNamed(h.root, 'Load ill-conditioned example').click();
+    const spec = h.store.scene.fit!;
+    expect(spec.solver).toBe('normal-equations');
+    await nextFrame();
+    const error = h.root.querySelector('.ml-error')!.textContent!;
+    expect(error.startsWith('The normal equations fail')).toBe(true);
+    expect(error).toContain('QR');
+    const select = h.root.querySelector<HTMLSelectElement>('select[data-field="solver"]')!;
+    select.value = 'qr';
+    select.dispatchEvent(new Event('change'));
+    await nextFrame();
+    expect(h.root.querySelector('.ml-error')!.textContent).toBe('');
+    const qr = fitBSpline(h.store.scene.fit!.samples, {
+      order: 4,
+      controlPoints: 12,
+      solver: 'qr',
+    });
+    if (!qr.ok) throw new Error('QR must fit');
+    expect(qr.conditionNumber).toBeGreaterThan(1e7);
+    expect(h.root.textContent).toContain(
+      `κ(N) = ${qr.conditionNumber.toExponential(3).replace('e+', 'e')}`,
+    );
+  });
+
   it('switches the solver through the store, undoably', () => {
     const h = harness();
     buttonNamed(h.root, 'Load lecture example').click();

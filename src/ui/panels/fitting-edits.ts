@@ -38,6 +38,33 @@ export function lectureFit(fps: number, solver: FitSpec['solver'] = 'qr'): FitSp
   };
 }
 
+/**
+ * Timed samples that make N ill-conditioned, to show why QR is offered next to the lecture's
+ * normal equations: 53 samples of a smooth path over frames 0…180, fitted with k = 4 and n = 12
+ * (uniform knot spans of 1/9 of the range), none in the spans from 2/9 to 6/9 but one just
+ * inside the first of them (0.01 of a span in). The control points acting there are barely
+ * seen: κ(N) ≈ 2e7, so κ(NᵀN) ≈ 5e14 and the Cholesky factorization of NᵀN breaks down, while
+ * QR (error ≈ κ · ε) still fits.
+ */
+export function illConditionedFit(solver: FitSpec['solver'] = 'normal-equations'): FitSpec {
+  const span = 1 / 9;
+  const [low, high] = [2 * span, 6 * span];
+  const fractions = Array.from({ length: 91 }, (_, j) => j / 90).filter(
+    (u) => u <= low || u >= high,
+  );
+  fractions.push(low + 0.01 * span);
+  fractions.sort((a, b) => a - b);
+  return {
+    samples: fractions.map((u) => ({
+      t: round(u * 180),
+      p: [round(6 * u - 3), round(Math.sin(3 * u)), round(2 * Math.cos(4 * u))] as const,
+    })),
+    order: 4,
+    controlPoints: 12,
+    solver,
+  };
+}
+
 /** Round to 1e-9: keeps typed and computed numbers short in the link without visible change. */
 const round = (x: number): number => Math.round(x * 1e9) / 1e9;
 

@@ -31,6 +31,7 @@ import {
   EMPTY_FIT,
   editSample,
   fitOf,
+  illConditionedFit,
   lectureFit,
   removeSample,
   setShape,
@@ -67,6 +68,11 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
   const sourceRow = element('div', '', 'ml-row');
   sourceRow.append(
     button('Load lecture example', () => loadLecture(), 'Seven position–time pairs, k = 4, n = 5'),
+    button(
+      'Load ill-conditioned example',
+      () => store.update((scene) => withFit(scene, illConditionedFit())),
+      'Samples that starve two knot spans: κ(N) ≈ 2e7, the normal equations break down, QR fits',
+    ),
     button('Add object position', () => addFromObject(), 'The moving object at the current frame'),
     button('Add row', () => addRow()),
     button('Clear', () => store.update((scene) => withFit(scene, null))),
@@ -236,7 +242,9 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
         'schoenberg-whitney': 'Rank deficient',
         'numerically-singular': 'Rank deficient (numerically)',
       };
-      message.textContent = `${lead[fit.reason]}: ${fit.message}.`;
+      const normalEquations =
+        fit.reason === 'numerically-singular' && /normal equations/.test(fit.message);
+      message.textContent = `${normalEquations ? 'The normal equations fail' : lead[fit.reason]}: ${fit.message}.`;
       stats.textContent = '';
       return;
     }
