@@ -24,7 +24,10 @@ import {
   type MethodResult,
 } from '../../core/arc-length/method-result';
 import { newtonRaphsonParameter } from '../../core/arc-length/newton-raphson';
-import type { ArcLengthParametrization } from '../../core/arc-length/parametrization';
+import {
+  createArcLengthParametrization,
+  type ArcLengthParametrization,
+} from '../../core/arc-length/parametrization';
 import { safeguardedNewtonParameter } from '../../core/arc-length/safeguarded-newton';
 import type { Curve } from '../../core/curves/curve';
 import { arcLength, parameter, type ArcLength, type Parameter } from '../../core/units';
@@ -70,7 +73,7 @@ export interface MethodOptions {
 export const DEFAULT_METHOD_OPTIONS: MethodOptions = { intervals: 32, gaussPoints: 5 };
 
 /** Time budget per method for the repeated runs that give a stable microsecond figure. */
-const TIMING_BUDGET_MS = 0.6;
+const TIMING_BUDGET_MS = 0.25;
 const TIMING_MAX_RUNS = 200;
 
 /** Run `f` once, then again until the budget is spent; the mean time in µs and the last result. */
@@ -246,12 +249,12 @@ export function arcLengthMethods(
       'parametrization',
       'Arc-length table of the app',
       'G(u) and G⁻¹(s) built once per curve; the motion and the beads use it.',
-      () => ({
-        value: parametrization.length,
-        evaluations: parametrization.evaluations,
-        errorEstimate: null,
-      }),
-      `${parametrization.cells} cells${parametrization.cuspCells > 0 ? `, ${parametrization.cuspCells} at a cusp` : ''}; built once, not per query`,
+      // Timed as a fresh build: the queries after it cost no curve evaluation.
+      () => {
+        const built = createArcLengthParametrization(curve);
+        return { value: built.length, evaluations: built.evaluations, errorEstimate: null };
+      },
+      `${parametrization.cells} cells${parametrization.cuspCells > 0 ? `, ${parametrization.cuspCells} at a cusp` : ''}; the time is the build, done once per curve`,
     ),
   ];
   return { rows, reference };
