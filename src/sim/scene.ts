@@ -95,6 +95,7 @@ export interface MovingObject {
 
 /** Timed samples (Pᵢ, tᵢ) for the B-spline fitting panel. */
 export interface FitSpec {
+  /** tᵢ in frames of the timeline (not normalized, unlike the speed functions). */
   readonly samples: readonly { readonly t: number; readonly p: Vec3 }[];
   readonly order: number;
   readonly controlPoints: number;
