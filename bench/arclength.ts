@@ -418,4 +418,3 @@ export const arcLengthSuite: BenchmarkSuite = {
     console.log(`wrote ${out}`);
   },
 };
-

@@ -170,6 +170,12 @@ const ESTIMATE_ROWS = (() => {
 const INITIAL_CELLS = 4;
 /** A cell is accepted when the estimate is at most this many times the tolerance. */
 const ACCEPT_FACTOR = 3;
+/**
+ * A hard budget for one build, so that no curve can make the refinement run away (it has only
+ * been reached by curves whose speed vanishes to rounding without a clean cusp); past it cells
+ * are kept as they are and the error bound is not guaranteed there.
+ */
+const MAX_BUILD_EVALUATIONS = 20_000;
 /** Most equal parts a failing cell is split into (more wastes tests near a local feature). */
 const MAX_PARTS = 4;
 /** Order in h of the estimate (the values-only model's error), used to predict the split. */
@@ -483,7 +489,11 @@ class Builder {
   /** Fit [a, b] from the samples in `speeds(depth)`; accept it or split it and recurse. */
   private refine(a: Node, b: Node, depth: number, searched: boolean): void {
     const error = this.fit(a, b, this.speeds(depth));
-    if (error <= this.threshold || depth >= this.maxDepth) {
+    if (
+      error <= this.threshold ||
+      depth >= this.maxDepth ||
+      this.firstDerivatives >= MAX_BUILD_EVALUATIONS
+    ) {
       this.accept(a, b);
       return;
     }
