@@ -616,7 +616,11 @@ class CellTable implements ArcLengthParametrization {
     if (v <= (table[o] as number)) return cellStart[lo] as ArcLength;
     const radius = table[o + 6] as number;
     const t = (v - (table[o + 5] as number)) / radius;
-    return ((cellStart[lo] as number) + radius * horner(table, o + 16, DEGREE, t)) as ArcLength;
+    // Clamped to the cell's own range, so rounding in S cannot step outside its neighbours'.
+    const start = cellStart[lo] as number;
+    const value = start + radius * horner(table, o + 16, DEGREE, t);
+    const end = cellStart[lo + 1] as number;
+    return (value < start ? start : value > end ? end : value) as ArcLength;
   }
 
   parameterAtArcLength(s: ArcLength): Parameter {

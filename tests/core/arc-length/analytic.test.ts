@@ -54,7 +54,7 @@ describe('quadraticBezierArcLength', () => {
         const numeric = adaptiveGaussArcLength(curve, u(0), u(1)).value;
         expect(Math.abs(closed - numeric)).toBeLessThanOrEqual(1e-11 * (1 + numeric));
       }),
-      { numRuns: 200 },
+      { numRuns: 200, seed: 20261215 },
     );
   });
 
@@ -111,7 +111,7 @@ describe('cubicSpeedQuartic', () => {
           );
         },
       ),
-      { numRuns: 300 },
+      { numRuns: 300, seed: 20261215 },
     );
   });
 

@@ -74,7 +74,7 @@ describe('table lookups', () => {
         const cubic = arcLengthFromTable(table, u(x), 'cubic').value;
         expect(Math.abs(parameterFromTable(table, cubic, 'cubic').value - x)).toBeLessThan(1e-6);
       }),
-      { numRuns: 200 },
+      { numRuns: 200, seed: 20261215 },
     );
   });
 

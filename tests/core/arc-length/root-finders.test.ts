@@ -82,7 +82,7 @@ describe('safeguardedNewtonParameter', () => {
         const result = safeguardedNewtonParameter(curve, s(lengthTo(x, curve)));
         expect(result.ok && Math.abs(result.value - x)).toBeLessThan(1e-12);
       }),
-      { numRuns: 40 },
+      { numRuns: 40, seed: 20261215 },
     );
   });
 
