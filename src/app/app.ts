@@ -27,10 +27,10 @@ import { mountOrientationPanel } from '../ui/panels/orientation-panel';
 import { mountSpeedPanel } from '../ui/panels/speed-panel';
 import { mountPointInspector } from '../ui/point-inspector';
 import { mountSceneSettings } from '../ui/scene-settings';
-import { deletePoint, insertAfter, setTimeline, setView } from '../ui/scene-edits';
+import { deletePoint, insertAfter, removeCurve, setTimeline, setView } from '../ui/scene-edits';
 import { mountSidePanel, type SidePanel } from '../ui/side-panel';
 import { mountTimelineBar } from '../ui/timeline-bar';
-import { mountToolbar } from '../ui/toolbar';
+import { activeCurveId, mountToolbar } from '../ui/toolbar';
 import { addCurve, attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
@@ -203,6 +203,12 @@ export async function startApp(
       editor.select({ curveId: added.curveId, pointIndex: null });
       editor.setDrawMode(true);
       notify('New curve: click the work plane to place its points.');
+    },
+    deleteCurve: () => {
+      const curveId = activeCurveId(store.scene, editor.selection.curveId);
+      if (curveId === null) return;
+      store.commit(removeCurve(store.scene, curveId));
+      editor.select({ curveId: null, objectId: null, pointIndex: null });
     },
     undo: () => {
       if (store.undo()) syncViewState();

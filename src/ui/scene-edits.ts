@@ -213,3 +213,13 @@ export const setText = (scene: Scene, change: { title?: string; notes?: string }
   const notes = change.notes ?? scene.notes;
   return title === scene.title && notes === scene.notes ? scene : { ...scene, title, notes };
 };
+
+/** Removes a curve and the objects that ride it (an object needs its curve to be valid). */
+export function removeCurve(scene: Scene, curveId: string): Scene {
+  if (!scene.curves.some((c) => c.id === curveId)) return scene;
+  return {
+    ...scene,
+    curves: scene.curves.filter((c) => c.id !== curveId),
+    objects: scene.objects.filter((o) => o.curveId !== curveId),
+  };
+}

@@ -25,6 +25,8 @@ export interface ToolbarActions {
   /** Opens a lesson's example scene (one undo step). */
   openExample(example: SampleScene): void;
   newCurve(): void;
+  /** Deletes the active curve and its objects (one undo step). */
+  deleteCurve(): void;
   undo(): void;
   redo(): void;
   insertPoint(): void;
@@ -124,6 +126,9 @@ export function mountToolbar(
     actions.newCurve(),
   );
   newCurve.dataset.test = 'new-curve';
+  const deleteCurve = button('Delete curve', 'Delete this curve and the objects on it', () =>
+    actions.deleteCurve(),
+  );
   const insert = button('Insert', 'Insert a point after the selected one (I)', () =>
     actions.insertPoint(),
   );
@@ -184,6 +189,7 @@ export function mountToolbar(
       labelled('Through selected point', through, 'toolbar-through'),
       draw,
       newCurve,
+      deleteCurve,
       insert,
       remove,
     ),

@@ -12,6 +12,7 @@ import {
   insertAfter,
   insertPoint,
   movePoint,
+  removeCurve,
   setClosed,
   setCurveVariant,
   variantOf,
@@ -75,6 +76,14 @@ describe('scene edits', () => {
     expect(deletePoint(scene, id, -1)).toBe(scene);
     expect(insertAfter(scene, id, points.length)).toBe(scene);
     expect(setClosed(scene, id, false)).toBe(scene);
+  });
+
+  it('removes a curve together with the objects on it, keeping the scene valid', () => {
+    const removed = removeCurve(scene, id);
+    expect(removed.curves).toEqual([]);
+    expect(removed.objects).toEqual([]);
+    expect(validateScene(removed).ok).toBe(true);
+    expect(removeCurve(scene, 'no-such-curve')).toBe(scene);
   });
 
   it('keeps one tangent per point on a Hermite curve with explicit tangents', () => {

@@ -11,6 +11,7 @@ afterEach(() => document.body.replaceChildren());
 const noActions: ToolbarActions = {
   openExample: () => undefined,
   newCurve: () => undefined,
+  deleteCurve: () => undefined,
   undo: () => undefined,
   redo: () => undefined,
   insertPoint: () => undefined,
