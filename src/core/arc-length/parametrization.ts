@@ -443,6 +443,23 @@ class Builder {
         : REGULAR;
     let steps = 0;
     guess.fill(0);
+    if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && a.bend > 0 && b.bend > 0) {
+      // t as a cubic Hermite in w = √σ (w = √(1 − σ) for a cusp at the end), where it is smooth:
+      // near the cusp σ ≈ |P″| r² (t ± 1)² / (2 length), so dt/dw = √(2 length/|P″|)/r there,
+      // and dt/dw = 2 length/(r |P′|) at the cell's other end (w = 1).
+      const atStart = kind === CUSP_AT_START;
+      const cusp = atStart ? a : b;
+      const other = atStart ? b : a;
+      const sign = atStart ? 1 : -1;
+      const p0 = -sign;
+      const p1 = sign;
+      const m0 = (sign * Math.sqrt((2 * length) / cusp.bend)) / radius;
+      const m1 = (sign * 2 * length) / (radius * other.speed);
+      guess[0] = p0;
+      guess[1] = m0;
+      guess[2] = -3 * p0 - 2 * m0 + 3 * p1 - m1;
+      guess[3] = 2 * p0 + m0 - 2 * p1 + m1;
+    }
     if (kind === REGULAR) {
       // t(σ) with σ = (s − s₀)/length: dt/dσ = length/(r|P′|), d²t/dσ² = −length² v′/(r|P′|³).
       const slopeA = a.rate / a.speed;
@@ -663,9 +680,10 @@ class CellTable implements ArcLengthParametrization {
 
 /**
  * t ∈ [−1, 1] with S(t) = target on a cell touching a cusp. Near a cusp at the start
- * s − s₀ ≈ ½|P″|(u − a)², so t = −1 + 2√σ is the first guess (mirrored for a cusp at the end);
- * then Newton on the polynomial S, kept in the bracket and bisecting when a step leaves it
- * (Press et al., Numerical Recipes, 3rd ed., §9.4). Converges to PARAMETER_TOLERANCE in t.
+ * s − s₀ ≈ ½|P″|(u − a)², so t is smooth in w = √σ: the first guess is the cubic Hermite in w
+ * stored at build time (mirrored for a cusp at the end); then Newton on the polynomial S, kept
+ * in the bracket and bisecting when a step leaves it (Press et al., Numerical Recipes, 3rd ed.,
+ * §9.4). Converges to PARAMETER_TOLERANCE in t, or until S is met to rounding.
  */
 function solveNearCusp(
   cells: Float64Array,
@@ -678,14 +696,17 @@ function solveNearCusp(
   let hi = 1;
   let t =
     kind === CUSP_AT_START
-      ? -1 + 2 * Math.sqrt(sigma)
+      ? horner(cells, o + 9, 3, Math.sqrt(sigma))
       : kind === CUSP_AT_END
-        ? 1 - 2 * Math.sqrt(1 - sigma)
+        ? horner(cells, o + 9, 3, Math.sqrt(1 - sigma))
         : kind === ITERATE
           ? horner(cells, o + 9, 5, sigma)
           : 2 * sigma - 1;
+  if (!(t > -1 && t < 1)) t = 2 * sigma - 1;
   for (let iteration = 0; iteration < 60; iteration++) {
     const f = horner(cells, o + 16, DEGREE, t) - target;
+    // S met to rounding: done (near a cusp S′ → 0 and steps in t would dither at a few ulps).
+    if (Math.abs(f) <= 4 * Number.EPSILON * Math.abs(target)) return t;
     if (f < 0) lo = t;
     else hi = t;
     const slope = horner(cells, o + SLOPE_OFFSET, DEGREE - 1, t);
