@@ -10,10 +10,11 @@ import {
   Group,
   InstancedMesh,
   Matrix4,
+  IcosahedronGeometry,
   MeshLambertMaterial,
   Quaternion,
-  SphereGeometry,
   Vector3,
+  type BufferGeometry,
   type PerspectiveCamera,
 } from 'three';
 import type { Vec3 } from '../core/vector';
@@ -36,6 +37,9 @@ export interface BeadLayer extends CameraAwareLayer {
   mesh(set: BeadSet): InstancedMesh;
 }
 
+/** Above this many beads in all, each bead is drawn with 20 triangles instead of 80. */
+export const MANY_BEADS = 400;
+
 const matrix = new Matrix4();
 const position = new Vector3();
 const scale = new Vector3();
@@ -47,11 +51,11 @@ class BeadSetMesh {
   centres = new Float64Array(0);
   count = 0;
   readonly #parent: Group;
-  readonly #geometry: SphereGeometry;
+  #geometry: BufferGeometry;
   readonly #material: MeshLambertMaterial;
   readonly #name: string;
 
-  constructor(parent: Group, geometry: SphereGeometry, color: string, name: string) {
+  constructor(parent: Group, geometry: BufferGeometry, color: string, name: string) {
     this.#parent = parent;
     this.#geometry = geometry;
     this.#material = new MeshLambertMaterial({ color });
@@ -68,6 +72,13 @@ class BeadSetMesh {
     mesh.frustumCulled = false;
     this.#parent.add(mesh);
     return mesh;
+  }
+
+  /** Swaps the bead shape (the mesh is rebuilt; positions are rewritten by the next `place`). */
+  setGeometry(geometry: BufferGeometry): void {
+    if (geometry === this.#geometry) return;
+    this.#geometry = geometry;
+    this.mesh.geometry = geometry;
   }
 
   setCentres(points: readonly Vec3[]): void {
@@ -110,8 +121,11 @@ class BeadSetMesh {
 export function createBeadLayer(): BeadLayer {
   const object = new Group();
   object.name = 'beads';
-  // 10 × 6 segments (~100 triangles): round at bead size, cheap at 2,000 beads.
-  const geometry = new SphereGeometry(1, 10, 6);
+  // Beads are a few pixels across: an icosphere of 80 triangles looks round; past
+  // MANY_BEADS the 20-triangle icosahedron keeps a software rasterizer interactive.
+  const round = new IcosahedronGeometry(1, 1);
+  const cheap = new IcosahedronGeometry(1, 0);
+  const geometry = round;
   const sets: Record<BeadSet, BeadSetMesh> = {
     equalU: new BeadSetMesh(object, geometry, EQUAL_U_COLOR, 'beads at equal Δu'),
     equalS: new BeadSetMesh(object, geometry, EQUAL_S_COLOR, 'beads at equal Δs'),
@@ -137,6 +151,9 @@ export function createBeadLayer(): BeadLayer {
         if (equalU) uPoints.push(...beads.equalU);
         if (equalS) sPoints.push(...beads.equalS);
       }
+      const shape = uPoints.length + sPoints.length > MANY_BEADS ? cheap : round;
+      sets.equalU.setGeometry(shape);
+      sets.equalS.setGeometry(shape);
       sets.equalU.setCentres(uPoints);
       sets.equalS.setCentres(sPoints);
       dirty = true;
@@ -155,7 +172,8 @@ export function createBeadLayer(): BeadLayer {
     dispose() {
       sets.equalU.dispose();
       sets.equalS.dispose();
-      geometry.dispose();
+      round.dispose();
+      cheap.dispose();
     },
   };
 }
