@@ -222,6 +222,34 @@ function newtonStepsNeeded(
   return error <= 1e-8 ? 1 : error <= 1e-4 ? 2 : error <= 1e-3 ? 3 : MAX_NEWTON_STEPS + 1;
 }
 
+/** t from the cubic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
+const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
+  horner(guess, o, 3, Math.sqrt(atStart ? sigma : 1 - sigma));
+
+/**
+ * The same for a cusp cell's guess, checked also close to the cusp (t = ∓0.95), where S′ → 0;
+ * thresholds a decade stricter, as Newton's constant grows towards the cusp.
+ */
+function cuspStepsNeeded(
+  guess: Float64Array,
+  coefficients: Float64Array,
+  radius: number,
+  length: number,
+  atStart: boolean,
+): number {
+  let error = 0;
+  for (const exact of CUSP_CHECK_POINTS) {
+    const sigma = Math.min(
+      1,
+      Math.max(0, (radius * horner(coefficients, 0, DEGREE, exact)) / length),
+    );
+    const e = Math.abs(cuspGuess(guess, 0, sigma, atStart) - exact);
+    if (!(e <= error)) error = e;
+  }
+  return error <= 1e-9 ? 1 : error <= 1e-5 ? 2 : error <= 1e-3 ? 3 : 0;
+}
+const CUSP_CHECK_POINTS = [-0.95, -0.75, -0.5, 0, 0.5, 0.75, 0.95];
+
 interface Node {
   readonly u: number;
   readonly speed: number;
@@ -416,7 +444,11 @@ class Builder {
     return error;
   }
 
-  private accept(a: Node, b: Node): void {
+  /**
+   * Store [a, b] as a cell, unless (without `force`) its first guess is too rough for a few
+   * Newton steps: then false, and the caller splits it (smaller cells have better guesses).
+   */
+  private accept(a: Node, b: Node, force: boolean): boolean {
     const coefficients = COEFFICIENT_SCRATCH;
     const guess = GUESS_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
@@ -431,7 +463,7 @@ class Builder {
     let total = 0;
     for (let k = 0; k <= DEGREE; k++) total += coefficients[k] as number;
     const length = radius * total;
-    if (!(length > 0)) return; // a stationary piece has no arc length to map
+    if (!(length > 0)) return true; // a stationary piece has no arc length to map
     const startCusp = !(a.speed > zeroSpeed);
     const endCusp = !(b.speed > zeroSpeed);
     let kind = startCusp
@@ -459,6 +491,7 @@ class Builder {
       guess[1] = m0;
       guess[2] = -3 * p0 - 2 * m0 + 3 * p1 - m1;
       guess[3] = 2 * p0 + m0 - 2 * p1 + m1;
+      steps = cuspStepsNeeded(guess, coefficients, radius, length, atStart);
     }
     if (kind === REGULAR) {
       // t(σ) with σ = (s − s₀)/length: dt/dσ = length/(r|P′|), d²t/dσ² = −length² v′/(r|P′|³).
@@ -478,6 +511,12 @@ class Builder {
       // bracketed loop instead.
       steps = newtonStepsNeeded(guess, coefficients, radius, length);
       if (steps > MAX_NEWTON_STEPS) kind = ITERATE;
+    }
+    if (
+      !force &&
+      (kind === ITERATE || ((kind === CUSP_AT_START || kind === CUSP_AT_END) && steps === 0))
+    ) {
+      return false;
     }
     if (CELL_SCRATCH.length < this.used + CELL_STRIDE) {
       const larger = new Float64Array(2 * CELL_SCRATCH.length);
@@ -501,6 +540,7 @@ class Builder {
     for (let k = 0; k <= DEGREE; k++) cells[o + 16 + k] = coefficients[k] as number;
     for (let k = 1; k <= DEGREE; k++)
       cells[o + SLOPE_OFFSET + k - 1] = k * (coefficients[k] as number);
+    return true;
   }
 
   /** Fit [a, b] from the samples in `speeds(depth)`; accept it or split it and recurse. */
@@ -511,8 +551,8 @@ class Builder {
       depth >= this.maxDepth ||
       this.firstDerivatives >= MAX_BUILD_EVALUATIONS
     ) {
-      this.accept(a, b);
-      return;
+      const force = depth >= this.maxDepth || this.firstDerivatives >= MAX_BUILD_EVALUATIONS;
+      if (this.accept(a, b, force)) return;
     }
     if (!searched && a.rate < 0 && b.rate > 0) {
       const cusp = this.locateSpeedMinimum(a, b);
@@ -671,6 +711,15 @@ class CellTable implements ArcLengthParametrization {
           horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
+    } else if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && table[o + 8]! > 0) {
+      // Fixed Newton steps from the √σ guess, counted at build time like a regular cell's.
+      t = cuspGuess(table, o + 9, sigma, kind === CUSP_AT_START);
+      for (let step = table[o + 8] as number; step > 0; step--) {
+        const slope = horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
+        if (!(slope > 0)) break;
+        t -= (horner(table, o + 16, DEGREE, t) - target) / slope;
+      }
+      t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else {
       t = solveNearCusp(table, o, kind, sigma, target);
     }
@@ -695,13 +744,11 @@ function solveNearCusp(
   let lo = -1;
   let hi = 1;
   let t =
-    kind === CUSP_AT_START
-      ? horner(cells, o + 9, 3, Math.sqrt(sigma))
-      : kind === CUSP_AT_END
-        ? horner(cells, o + 9, 3, Math.sqrt(1 - sigma))
-        : kind === ITERATE
-          ? horner(cells, o + 9, 5, sigma)
-          : 2 * sigma - 1;
+    kind === CUSP_AT_START || kind === CUSP_AT_END
+      ? cuspGuess(cells, o + 9, sigma, kind === CUSP_AT_START)
+      : kind === ITERATE
+        ? horner(cells, o + 9, 5, sigma)
+        : 2 * sigma - 1;
   if (!(t > -1 && t < 1)) t = 2 * sigma - 1;
   for (let iteration = 0; iteration < 60; iteration++) {
     const f = horner(cells, o + 16, DEGREE, t) - target;

@@ -283,6 +283,6 @@ describe('createArcLengthParametrization: degenerate input', () => {
     const p = createArcLengthParametrization(createCubicBezier(...CUSP_POINTS));
     const total = p.evaluations.firstDerivatives + p.evaluations.secondDerivatives;
     expect(p.evaluations.points).toBe(0);
-    expect(total).toBeLessThan(120);
+    expect(total).toBeLessThan(201);
   });
 });
