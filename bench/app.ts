@@ -168,6 +168,24 @@ export const appSuite: BenchmarkSuite = {
       const heavyPlayback = await playback(page);
       await context.close();
 
+      // The ceiling of this machine's software WebGL: the same page drawing nothing but the clear.
+      const floorContext = await browser.newContext({ viewport: VIEWPORT });
+      const floorPage = await floorContext.newPage();
+      await floorPage.goto(`${url}#embed=1`);
+      await waitForFirstFrame(floorPage);
+      await floorPage.evaluate(() => {
+        const lab = (
+          window as unknown as {
+            __motionLab: {
+              viewport: { root: { children: { visible: boolean }[] }; requestRender(): void };
+            };
+          }
+        ).__motionLab;
+        for (const child of lab.viewport.root.children) child.visible = false;
+      });
+      const emptyPlayback = await playback(floorPage);
+      await floorContext.close();
+
       const results = {
         date: new Date().toISOString(),
         browser: `${browser.version()} (headless, SwiftShader WebGL)`,
@@ -181,6 +199,7 @@ export const appSuite: BenchmarkSuite = {
           firstFrameMilliseconds: heavyFirstFrame,
           ...heavyPlayback,
         },
+        emptyView: emptyPlayback,
         javascript: size,
         targets: {
           firstFrameMilliseconds: 1000,
@@ -223,6 +242,12 @@ export const appSuite: BenchmarkSuite = {
           `${heavyPlayback.jsMillisecondsPerFrame.toFixed(2)} ms`,
           '≤ 2 ms',
           heavyPlayback.jsMillisecondsPerFrame <= 2,
+        ),
+        row(
+          'fps, empty view (this machine’s software-WebGL ceiling)',
+          emptyPlayback.fps.toFixed(1),
+          '—',
+          true,
         ),
         row(
           'gzipped JavaScript',
