@@ -55,6 +55,8 @@ export interface MotionLabHandle {
   readonly sharing: Sharing;
   /** Bead centres as drawn. */
   beads(set: BeadSet): Vec3[];
+  /** Where each moving object was last drawn, in scene order. */
+  objectPositions(): Vec3[];
   /**
    * Total JavaScript milliseconds spent in animation-frame callbacks and their count, and when
    * the first frame was drawn (milliseconds after navigation start, `performance.now()`).
@@ -413,6 +415,7 @@ export async function startApp(
     notices,
     sharing,
     beads: (set) => beadLayer.positions(set),
+    objectPositions: () => objectLayer.positions(),
     stats,
     screenPosition(point) {
       const rect = viewport.canvas.getBoundingClientRect();

@@ -16,6 +16,7 @@ import {
   Vector3,
   type PerspectiveCamera,
 } from 'three';
+import type { Vec3 } from '../core/vector';
 import type { ObjectShape, Scene } from '../sim/scene';
 import { evaluateScene } from '../sim/evaluate';
 import type { LayerContext } from './layer';
@@ -26,6 +27,8 @@ import { toThreeQuaternion } from './three-adapter';
 
 export interface ObjectLayer extends CameraAwareLayer {
   mesh(shape: ObjectShape): InstancedMesh;
+  /** Where each scene object was last drawn, in scene order (copies; for tests). */
+  positions(): Vec3[];
 }
 
 const matrix = new Matrix4();
@@ -67,6 +70,7 @@ export function createObjectLayer(): ObjectLayer {
   let coloured: Scene['objects'] | null = null;
   let lastUnit = -1;
   const counts = new Map<ObjectShape, number>();
+  let drawn: readonly Vec3[] = [];
 
   const place = (unit: number): void => {
     if (scene === null) return;
@@ -82,6 +86,7 @@ export function createObjectLayer(): ObjectLayer {
       }
     }
     const state = evaluateScene(scene, frame);
+    drawn = state.objects.map((o) => o.position);
     const size = unit * OBJECT_SIZE;
     scale.set(size, size, size);
     for (const shape of OBJECT_SHAPES) counts.set(shape, 0);
@@ -120,6 +125,7 @@ export function createObjectLayer(): ObjectLayer {
       place(unit);
     },
     mesh: (shape) => meshes.get(shape)!,
+    positions: () => drawn.map((p) => [p[0], p[1], p[2]] as const),
     dispose() {
       for (const mesh of meshes.values()) {
         mesh.geometry.dispose();

@@ -140,6 +140,29 @@ describe('the first page', () => {
     expect(uWorst / step).toBeGreaterThan(0.05);
   });
 
+  it('moves the object at constant arc-length speed: equal arc length in equal frames', async () => {
+    const scene = await sceneOf(page);
+    const spec = scene.curves[0]!;
+    const curve = curveOf(spec);
+    const total = lengthTo(curve, 1);
+    const frames = scene.timeline.frames;
+    const travelled: number[] = [];
+    for (const frame of [0, frames / 4, frames / 2, (3 * frames) / 4]) {
+      const position = await page.evaluate(async (f) => {
+        const lab = (window as unknown as LabWindow).__motionLab;
+        lab.playback.pause();
+        lab.playback.seek(f);
+        const drawn = lab.frames;
+        while (lab.frames === drawn) await new Promise((resolve) => requestAnimationFrame(resolve));
+        return lab.objectPositions()[0]!;
+      }, frame);
+      travelled.push(lengthTo(curve, parameterOf(curve, position)));
+    }
+    travelled.forEach((s, i) => {
+      expect(Math.abs(s - (i * total) / 4) / total).toBeLessThan(1e-9);
+    });
+  });
+
   it('threw no uncaught exception', () => {
     expect(uncaughtErrors(page)).toEqual([]);
   });
