@@ -7,6 +7,7 @@
 import type { Vec3 } from '../core/vector';
 import { defaultScene, type SampleScene } from '../sim/default-scene';
 import { buildHash, parseHash } from '../sim/link';
+import { SCENE_LIMITS } from '../sim/schema';
 import type { Scene } from '../sim/scene';
 import { SceneStore } from '../sim/store';
 import { createBeadLayer, EQUAL_S_COLOR, EQUAL_U_COLOR, type BeadSet } from '../scene/bead-layer';
@@ -222,6 +223,11 @@ export async function startApp(
       const selected = selectedPoint();
       if (selected === null) {
         notify('Select a point first: the new one goes between it and the next.');
+        return;
+      }
+      const curve = store.scene.curves.find((c) => c.id === selected.curveId);
+      if (curve !== undefined && curve.points.length >= SCENE_LIMITS.pointsPerCurve) {
+        notify(`A curve holds at most ${SCENE_LIMITS.pointsPerCurve} points.`, 'error');
         return;
       }
       const next = insertAfter(store.scene, selected.curveId, selected.index);
