@@ -23,11 +23,12 @@
  * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
  * index over [0, L] finds the cell in O(1); a quintic Hermite in s built from the exact
  * du/ds = 1/|P′| and d²u/ds² = −(P′ · P″)/|P′|⁴ at the ends gives a first u, and 1–3 Newton
- * steps on the polynomial r S(t) = s − s₀ (chosen per cell at build time from the quintic's error
- * at t = −½, 0, ½) finish it: quadratic convergence, no curve evaluation. Cells touching a
- * cusp (du/ds infinite there) start from the square-root shape of s near the cusp and iterate
- * bracketed Newton on S to convergence (as do the rare cells whose quintic is too rough for 3
- * steps). s(u) is one evaluation of S.
+ * steps on the polynomial r S(t) = s − s₀ finish it (as many as the build found necessary by
+ * running them at five points of the cell; a cell needing more than 3 is split): quadratic
+ * convergence, no curve evaluation. Cells touching a cusp (du/ds infinite there) start from a
+ * cubic Hermite in w = √σ, which follows the square-root shape of s near the cusp, and take their
+ * fixed steps the same way (only a cell at the depth limit or past the budget iterates bracketed
+ * Newton on S to convergence). s(u) is one evaluation of S.
  *
  * Error bound: |u(s) − exact| ≲ `tolerance` (default 1e-11) on every cell whose estimate above is
  * faithful, which `npm run bench` checks against an independent reference (adaptive Gauss to
@@ -201,54 +202,45 @@ const CUSP_AT_BOTH = 3;
 const ITERATE = 4;
 const MAX_NEWTON_STEPS = 3;
 
+/** t from the cubic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
+const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
+  horner(guess, o, 3, Math.sqrt(atStart ? sigma : 1 - sigma));
+
+/** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
+const CHECK_POINTS = [-0.9, -0.5, 0, 0.5, 0.9];
+/** |t| error the fixed steps must reach: a few ulps of t ∈ [−1, 1] (u error ≤ r · this). */
+const NEWTON_TARGET = 1e-13;
+
 /**
- * Newton steps a query needs from the quintic guess, from the guess's error e at t = −½, 0, ½
- * (known here): each step squares the error (times |S″/2S′| ≲ 10 in t), so 1 step from
- * e ≤ 1e-8, 2 from 1e-4, 3 from 1e-3 reach ≲ 1e-13; MAX_NEWTON_STEPS + 1 means "iterate".
+ * Newton steps a query on this cell needs, found by running them at CHECK_POINTS, where the
+ * answer is known: from the quintic guess (`cusp` 0), or from the √σ guess of a cusp at the
+ * start (1) or end (2). MAX_NEWTON_STEPS + 1 means "more than allowed".
  */
 function newtonStepsNeeded(
   guess: Float64Array,
   coefficients: Float64Array,
   radius: number,
   length: number,
+  cusp: number,
 ): number {
-  let error = 0;
-  for (let p = 0; p < ESTIMATE_POINTS.length; p++) {
-    const exact = ESTIMATE_POINTS[p] as number;
-    const sigma = (radius * horner(coefficients, 0, DEGREE, exact)) / length;
-    const e = Math.abs(horner(guess, 0, 5, sigma) - exact);
-    if (!(e <= error)) error = e;
+  let needed = 0;
+  for (let p = 0; p < CHECK_POINTS.length; p++) {
+    const exact = CHECK_POINTS[p] as number;
+    const target = horner(coefficients, 0, DEGREE, exact);
+    const sigma = Math.min(1, Math.max(0, (radius * target) / length));
+    let t = cusp === 0 ? horner(guess, 0, 5, sigma) : cuspGuess(guess, 0, sigma, cusp === 1);
+    let steps = 0;
+    while (!(Math.abs(t - exact) <= NEWTON_TARGET)) {
+      if (steps > MAX_NEWTON_STEPS) return MAX_NEWTON_STEPS + 1;
+      let slope = 0;
+      for (let k = DEGREE; k >= 1; k--) slope = slope * t + k * (coefficients[k] as number);
+      t -= (horner(coefficients, 0, DEGREE, t) - target) / slope;
+      steps++;
+    }
+    if (steps > needed) needed = steps;
   }
-  return error <= 1e-8 ? 1 : error <= 1e-4 ? 2 : error <= 1e-3 ? 3 : MAX_NEWTON_STEPS + 1;
+  return Math.max(needed, 1);
 }
-
-/** t from the cubic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
-const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
-  horner(guess, o, 3, Math.sqrt(atStart ? sigma : 1 - sigma));
-
-/**
- * The same for a cusp cell's guess, checked also close to the cusp (t = ∓0.95), where S′ → 0;
- * thresholds a decade stricter, as Newton's constant grows towards the cusp.
- */
-function cuspStepsNeeded(
-  guess: Float64Array,
-  coefficients: Float64Array,
-  radius: number,
-  length: number,
-  atStart: boolean,
-): number {
-  let error = 0;
-  for (const exact of CUSP_CHECK_POINTS) {
-    const sigma = Math.min(
-      1,
-      Math.max(0, (radius * horner(coefficients, 0, DEGREE, exact)) / length),
-    );
-    const e = Math.abs(cuspGuess(guess, 0, sigma, atStart) - exact);
-    if (!(e <= error)) error = e;
-  }
-  return error <= 1e-9 ? 1 : error <= 1e-5 ? 2 : error <= 1e-3 ? 3 : 0;
-}
-const CUSP_CHECK_POINTS = [-0.95, -0.75, -0.5, 0, 0.5, 0.75, 0.95];
 
 interface Node {
   readonly u: number;
@@ -491,7 +483,8 @@ class Builder {
       guess[1] = m0;
       guess[2] = -3 * p0 - 2 * m0 + 3 * p1 - m1;
       guess[3] = 2 * p0 + m0 - 2 * p1 + m1;
-      steps = cuspStepsNeeded(guess, coefficients, radius, length, atStart);
+      steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2);
+      if (steps > MAX_NEWTON_STEPS) steps = 0;
     }
     if (kind === REGULAR) {
       // t(σ) with σ = (s − s₀)/length: dt/dσ = length/(r|P′|), d²t/dσ² = −length² v′/(r|P′|³).
@@ -509,7 +502,7 @@ class Builder {
       );
       // The Newton steps per query; a cell needing more than MAX_NEWTON_STEPS is solved by the
       // bracketed loop instead.
-      steps = newtonStepsNeeded(guess, coefficients, radius, length);
+      steps = newtonStepsNeeded(guess, coefficients, radius, length, 0);
       if (steps > MAX_NEWTON_STEPS) kind = ITERATE;
     }
     if (
