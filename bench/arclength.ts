@@ -258,7 +258,7 @@ const METHODS: readonly Method[] = [
   gaussNewtonMethod,
 ];
 
-const ERROR_SAMPLES = 600;
+const ERROR_SAMPLES = 400;
 const TRIALS = 15;
 
 function measureCurve(entry: BenchmarkCurve): ArcLengthRow[] {
