@@ -273,6 +273,10 @@ async function decode(text: string): Promise<DecodeResult> {
   return readScene(value);
 }
 
+/** A link shorter than its header says was most likely cut off, but random text can look the same. */
 function cutOff(missing: string): string {
-  return `The link is incomplete: it lacks ${missing} at the end. Copy the whole link again.`;
+  return (
+    `The link is incomplete or damaged: it is missing ${missing} at the end. ` +
+    'Copy the whole link again.'
+  );
 }
