@@ -49,6 +49,12 @@ export function pointerOnPlane(camera: Camera, ndc: Vector2, plane: Plane): Vec3
   if (Math.abs(plane.normal.dot(raycaster.ray.direction)) < GRAZING_COSINE) return null;
   const result = raycaster.ray.intersectPlane(plane, hit);
   if (result === null) return null;
+  // On an axis-aligned plane the intersection's normal coordinate carries round-off (y = 8.9e-16
+  // on the ground plane); put it exactly on the plane, as the user meant.
+  for (let axis = 0; axis < 3; axis++) {
+    const n = plane.normal.getComponent(axis);
+    if (Math.abs(n) === 1) result.setComponent(axis, -plane.constant * n);
+  }
   return [result.x, result.y, result.z];
 }
 

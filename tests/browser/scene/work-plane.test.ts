@@ -37,6 +37,25 @@ describe('work plane', () => {
     );
   });
 
+  it('puts a point exactly on an axis-aligned plane, with no round-off in its normal coordinate', () => {
+    const c = camera([3.1, 5.3, 4.7], [1, 0, -2]);
+    for (const [orientation, through, axis] of [
+      ['xz', null, 1],
+      ['xy', [0.3, 0.7, 1.9], 2],
+      ['yz', [-2.2, 0, 0], 0],
+    ] as const) {
+      for (const ndc of [
+        new Vector2(0.31, -0.17),
+        new Vector2(-0.6, 0.4),
+        new Vector2(0.05, 0.9),
+      ]) {
+        const hit = pointerOnPlane(c, ndc, workPlaneThrough(orientation, through));
+        if (hit === null) continue;
+        expect(hit[axis]).toBe(through === null ? 0 : through[axis]);
+      }
+    }
+  });
+
   it('returns null for a ray parallel to the plane or meeting it behind the camera', () => {
     const edgeOn = camera([0, 0, 10]);
     expect(pointerOnPlane(edgeOn, new Vector2(0, 0), workPlaneThrough('xz', null))).toBeNull();
