@@ -305,3 +305,23 @@ describe('the ease-curve editor', () => {
     expect(h.store.scene.objects[0]!.trail).toBe(true);
   });
 });
+
+describe('keys of a preset', () => {
+  it('leaves a key free where a CSS ease has a vertical tangent, so the scene stays valid', async () => {
+    const { keysOf } = await import('../../src/ui/panels/speed-keys');
+    const { validateScene } = await import('../../src/sim/schema');
+    const spec: SpeedSpec = { kind: 'css', x1: 0, y1: 0.5, x2: 1, y2: 0.5 };
+    const keys = keysOf(spec);
+    expect(keys.every((k) => k.v === null || Number.isFinite(k.v))).toBe(true);
+    expect(keys[0]!.v).toBeNull();
+    const curve = createCurveSpec({
+      points: [
+        [0, 0, 0],
+        [1, 0, 0],
+        [2, 0, 1],
+      ],
+    });
+    const object = createObject(curve.id, { speed: { kind: 'keys', keys, monotone: false } });
+    expect(validateScene(createScene({ curves: [curve], objects: [object] })).ok).toBe(true);
+  });
+});

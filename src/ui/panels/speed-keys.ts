@@ -11,6 +11,7 @@ import { generalDistanceTime } from '../../core/speed/general-distance-time';
 import { monotoneKeys } from '../../core/speed/monotone-fix';
 import type { SpeedFunctionSpec } from '../../core/speed/speed-function';
 import type { Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
+import { SCENE_LIMITS } from '../../sim/schema';
 import { speedFunction } from './speed-function';
 
 type KeysSpec = Extract<SpeedSpec, { kind: 'keys' }>;
@@ -41,9 +42,16 @@ export function keysOf(spec: SpeedSpec): readonly SpeedKey[] {
   return unique.map((t) => ({ t, s: clamp01(ease.position(t)), v: velocityAt(ease, t) }));
 }
 
-/** v(t) as a key velocity: the left-hand value at a breakpoint where v jumps is not wanted. */
-function velocityAt(ease: DistanceTime, t: number): number {
-  return ease.velocity(t);
+/**
+ * v(t) as a key velocity. A CSS ease with a vertical end tangent (x1 = 0 or x2 = 1) has an
+ * infinite velocity there, which no key can hold (the scene schema caps |v|): the key is left
+ * free (null) and the spline chooses its tangent; a finite value past the cap is clamped.
+ */
+function velocityAt(ease: DistanceTime, t: number): number | null {
+  const v = ease.velocity(t);
+  if (!Number.isFinite(v)) return null;
+  const cap = SCENE_LIMITS.speedKeyVelocity;
+  return v > cap ? cap : v < -cap ? -cap : v;
 }
 
 const clamp01 = (x: number): number => (x < 0 ? 0 : x > 1 ? 1 : x);
