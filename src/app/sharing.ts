@@ -6,7 +6,7 @@
  * (sim/persistence.ts, kept in localStorage as the user works) or the default one. A link pasted
  * into the address bar (hashchange) opens as an undoable step.
  */
-import { decodeScene, encodeScene } from '../sim/codec';
+import { decodeScene, encodeScene, InvalidSceneError } from '../sim/codec';
 import { defaultScene } from '../sim/default-scene';
 import { buildEmbedCode, buildHash, parseHash } from '../sim/link';
 import { loadLastGoodScene, saveLastGoodScene } from '../sim/persistence';
@@ -78,7 +78,16 @@ export async function startSharing(options: SharingOptions): Promise<Sharing> {
 
   const write = async (): Promise<void> => {
     const scene = store.scene;
-    const encoded = await encodeScene(scene);
+    let encoded: string;
+    try {
+      encoded = await encodeScene(scene);
+    } catch (error) {
+      // An edit the schema refuses must never happen; if one slips through, say so and keep the
+      // last good link and saved copy rather than fail silently.
+      if (!(error instanceof InvalidSceneError)) throw error;
+      notices.error(`${error.message} The link keeps the previous scene; undo the last change.`);
+      return;
+    }
     if (scene !== store.scene) return; // a newer edit arrived while encoding; it writes itself
     const hash = buildHash({ scene: encoded, embed });
     if (hash !== location.hash) {
