@@ -21,12 +21,13 @@
  * slope at the cusp is ±|P″(c)|.
  *
  * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
- * index over [0, L] finds the cell in O(1); a quintic Hermite in s built from the exact
- * du/ds = 1/|P′| and d²u/ds² = −(P′ · P″)/|P′|⁴ at the ends gives a first u, and 1–3 Newton
+ * index over [0, L] finds the cell in O(1); a septic Hermite in s matching u and its first three
+ * derivatives at the cell's ends (du/ds = 1/|P′|, …, taken from the cell's own polynomial S, so
+ * exactly those of the function being inverted) gives a first u, and 1–3 Newton
  * steps on the polynomial r S(t) = s − s₀ finish it (as many as the build found necessary by
  * running them at five points of the cell; a cell needing more than 3 is split): quadratic
  * convergence, no curve evaluation. Cells touching a cusp (du/ds infinite there) start from a
- * cubic Hermite in w = √σ, which follows the square-root shape of s near the cusp, and take their
+ * quintic Hermite in w = √σ, which follows the square-root shape of s near the cusp, and take their
  * fixed steps the same way (only a cell at the depth limit or past the budget iterates bracketed
  * Newton on S to convergence). s(u) is one evaluation of S.
  *
@@ -85,8 +86,14 @@ const GAUSS = gaussLegendreRule(NODE_COUNT);
 const NODES = GAUSS.nodes;
 const DATA = NODE_COUNT + 4; // node values + value and slope at each end
 const DEGREE = DATA; // S has degree DATA (the speed model one less)
+/** Where the first guess t(σ) (or t(w) near a cusp) starts in a cell, after its header. */
+const GUESS_OFFSET = 9;
+/** Coefficients of the first guess: the septic Hermite (the quintic in w uses 6 of them). */
+const GUESS_SIZE = 8;
+/** Where S starts in a cell, after the header and the guess. */
+const S_OFFSET = GUESS_OFFSET + GUESS_SIZE;
 /** Where S′ starts in a cell, after the header and S. */
-const SLOPE_OFFSET = 16 + DEGREE + 1;
+const SLOPE_OFFSET = S_OFFSET + DEGREE + 1;
 
 /** Inverse of a small dense matrix by Gauss–Jordan elimination with partial pivoting. */
 function invert(matrix: readonly (readonly number[])[]): number[][] {
@@ -183,28 +190,30 @@ const MAX_PARTS = 4;
 const ESTIMATE_ORDER = NODE_COUNT + 2;
 
 // Build scratch, shared: a build runs to completion without re-entering itself.
-let CELL_SCRATCH = new Float64Array(64 * (16 + 2 * DATA + 1));
+let CELL_SCRATCH = new Float64Array(64 * (S_OFFSET + 2 * DEGREE + 1));
 let PIECE_SCRATCH = new Float64Array(16 * NODE_COUNT);
 /** Node speeds per subdivision depth: a cell's samples live until its refine returns. */
 const SPEEDS_AT_DEPTH: Float64Array[] = [];
 const DATA_SCRATCH = new Float64Array(DATA);
 const COEFFICIENT_SCRATCH = new Float64Array(DEGREE + 1);
-const GUESS_SCRATCH = new Float64Array(6);
+const GUESS_SCRATCH = new Float64Array(GUESS_SIZE);
+/** S and its first three derivatives at t = −1, then at t = 1. */
+const END_SCRATCH = new Float64Array(8);
 
-const CELL_STRIDE = 16 + (DEGREE + 1) + DEGREE; // header, S, S′: layout in Builder
+const CELL_STRIDE = SLOPE_OFFSET + DEGREE; // header, guess, S, S′: layout in Builder
 
 // Cell kinds.
 const REGULAR = 0;
 const CUSP_AT_START = 1;
 const CUSP_AT_END = 2;
 const CUSP_AT_BOTH = 3;
-/** A regular cell whose quintic guess is too rough for a few Newton steps. */
+/** A regular cell whose septic guess is too rough for a few Newton steps. */
 const ITERATE = 4;
 const MAX_NEWTON_STEPS = 3;
 
-/** t from the cubic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
+/** t from the quintic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
 const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
-  horner(guess, o, 3, Math.sqrt(atStart ? sigma : 1 - sigma));
+  horner(guess, o, 5, Math.sqrt(atStart ? sigma : 1 - sigma));
 
 /** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
 const CHECK_POINTS = [-0.9, -0.5, 0, 0.5, 0.9];
@@ -213,7 +222,7 @@ const NEWTON_TARGET = 1e-13;
 
 /**
  * Newton steps a query on this cell needs, found by running them at CHECK_POINTS, where the
- * answer is known: from the quintic guess (`cusp` 0), or from the √σ guess of a cusp at the
+ * answer is known: from the septic guess (`cusp` 0), or from the √σ guess of a cusp at the
  * start (1) or end (2). MAX_NEWTON_STEPS + 1 means "more than allowed".
  */
 function newtonStepsNeeded(
@@ -228,7 +237,7 @@ function newtonStepsNeeded(
     const exact = CHECK_POINTS[p] as number;
     const target = horner(coefficients, 0, DEGREE, exact);
     const sigma = Math.min(1, Math.max(0, (radius * target) / length));
-    let t = cusp === 0 ? horner(guess, 0, 5, sigma) : cuspGuess(guess, 0, sigma, cusp === 1);
+    let t = cusp === 0 ? horner(guess, 0, 7, sigma) : cuspGuess(guess, 0, sigma, cusp === 1);
     let steps = 0;
     while (!(Math.abs(t - exact) <= NEWTON_TARGET)) {
       if (steps > MAX_NEWTON_STEPS) return MAX_NEWTON_STEPS + 1;
@@ -276,24 +285,93 @@ function horner(c: Float64Array, o: number, degree: number, t: number): number {
   return value;
 }
 
-/** Quintic Hermite on σ ∈ [0, 1] of values p, slopes v and second derivatives w at 0 and 1. */
-function quinticHermite(
-  p0: number,
-  v0: number,
-  w0: number,
-  p1: number,
-  v1: number,
-  w1: number,
-  out: Float64Array,
-  o: number,
-): void {
-  const d = p1 - p0;
-  out[o] = p0;
-  out[o + 1] = v0;
-  out[o + 2] = 0.5 * w0;
-  out[o + 3] = 10 * d - 6 * v0 - 4 * v1 - 1.5 * w0 + 0.5 * w1;
-  out[o + 4] = -15 * d + 8 * v0 + 7 * v1 + 1.5 * w0 - w1;
-  out[o + 5] = 6 * d - 3 * v0 - 3 * v1 - 0.5 * w0 + 0.5 * w1;
+/**
+ * Inverses of the n × n matrices [dᵈ/dσᵈ σᵏ at σ = 1] (rows d = 0 … n−1, columns k = n … 2n−1),
+ * n = 3 and 4: they complete a Taylor polynomial at 0 to the two-point Hermite interpolant.
+ */
+const HERMITE_INVERSE = [3, 4].map((n) => {
+  const rows = Array.from({ length: n }, (_, d) =>
+    Array.from({ length: n }, (_, j) => {
+      let factor = 1;
+      for (let i = 0; i < d; i++) factor *= n + j - i;
+      return factor;
+    }),
+  );
+  return Float64Array.from(invert(rows).flat());
+});
+
+/**
+ * Two-point Hermite interpolant on σ ∈ [0, 1] of degree 2n − 1 (n = 3: quintic, n = 4: septic)
+ * matching the derivatives 0 … n−1 given at 0 (`start`, offset `a`) and at 1 (`end`, offset `b`)
+ * of END-style arrays, into out[0 … 2n−1] (monomial coefficients). The Taylor polynomial at 0
+ * plus σⁿ times the polynomial that fixes the remaining gaps at 1 (a precomputed n × n solve).
+ */
+function hermite(n: 3 | 4, derivatives: Float64Array, out: Float64Array): void {
+  // derivatives: [f(0), f′(0), …, f⁽ⁿ⁻¹⁾(0), f(1), f′(1), …, f⁽ⁿ⁻¹⁾(1)]
+  let factorial = 1;
+  for (let k = 0; k < n; k++) {
+    if (k > 0) factorial *= k;
+    out[k] = (derivatives[k] as number) / factorial;
+  }
+  const inverse = HERMITE_INVERSE[n - 3] as Float64Array;
+  const gap = GAP_SCRATCH;
+  for (let d = 0; d < n; d++) {
+    // The d-th derivative at 1 of the Taylor part.
+    let taylor = 0;
+    for (let k = d; k < n; k++) {
+      let factor = 1;
+      for (let i = 0; i < d; i++) factor *= k - i;
+      taylor += factor * (out[k] as number);
+    }
+    gap[d] = (derivatives[n + d] as number) - taylor;
+  }
+  for (let j = 0; j < n; j++) {
+    let c = 0;
+    for (let d = 0; d < n; d++) c += (inverse[j * n + d] as number) * (gap[d] as number);
+    out[n + j] = c;
+  }
+  for (let k = 2 * n; k < out.length; k++) out[k] = 0;
+}
+const GAP_SCRATCH = new Float64Array(4);
+const HERMITE_SCRATCH = new Float64Array(8);
+
+/**
+ * S and its first three derivatives (in t) at t = −1 (END_SCRATCH[0…3]) and t = 1 ([4…7]), from
+ * the monomial coefficients: exact for the polynomial the queries solve.
+ */
+function endDerivatives(coefficients: Float64Array): void {
+  let s0 = 0,
+    s1 = 0,
+    s2 = 0,
+    s3 = 0; // at t = −1
+  let e0 = 0,
+    e1 = 0,
+    e2 = 0,
+    e3 = 0; // at t = 1
+  for (let k = 0; k <= DEGREE; k++) {
+    const c = coefficients[k] as number;
+    const signed = k % 2 === 0 ? c : -c; // (−1)^k c
+    const first = k * c;
+    const second = (k - 1) * first;
+    const third = (k - 2) * second;
+    s0 += signed;
+    e0 += c;
+    s1 -= k * signed;
+    e1 += first;
+    s2 += k * (k - 1) * signed;
+    e2 += second;
+    s3 -= k * (k - 1) * (k - 2) * signed;
+    e3 += third;
+  }
+  const end = END_SCRATCH;
+  end[0] = s0;
+  end[1] = s1;
+  end[2] = s2;
+  end[3] = s3;
+  end[4] = e0;
+  end[5] = e1;
+  end[6] = e2;
+  end[7] = e3;
 }
 
 /**
@@ -326,8 +404,8 @@ class Builder {
   zeroSpeed = 0;
   // Accepted cells in order of u. Layout per cell (CELL_STRIDE numbers):
   // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
-  // [6] radius r, [7] kind, [8] Newton steps, [9…14] quintic guess t(σ), [15] unused,
-  // [16…25] S coefficients (degree 9), [26…34] S′ coefficients (degree 8).
+  // [6] radius r, [7] kind, [8] Newton steps, [9…16] septic guess t(σ) (or quintic t(w)),
+  // [17…28] S coefficients (degree 11), [29…39] S′ coefficients (degree 10).
   /** Numbers of CELL_SCRATCH in use. */
   used = 0;
 
@@ -467,39 +545,52 @@ class Builder {
         : REGULAR;
     let steps = 0;
     guess.fill(0);
-    if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && a.bend > 0 && b.bend > 0) {
-      // t as a cubic Hermite in w = √σ (w = √(1 − σ) for a cusp at the end), where it is smooth:
-      // near the cusp σ ≈ |P″| r² (t ± 1)² / (2 length), so dt/dw = √(2 length/|P″|)/r there,
-      // and dt/dw = 2 length/(r |P′|) at the cell's other end (w = 1).
+    // The guesses invert F(t) = (r/length) S(t) = σ, the very polynomial the queries solve, so
+    // they match its end derivatives exactly (F′ = r|P′|/length, F″ = r² d|P′|/du / length, …).
+    endDerivatives(coefficients);
+    const end = END_SCRATCH;
+    const scale = radius / length;
+    const derivatives = HERMITE_SCRATCH;
+    if (kind === CUSP_AT_START || kind === CUSP_AT_END) {
+      // t as a quintic Hermite in w = √σ (w = √(1 − σ) for a cusp at the end, mirrored: G(t̃) =
+      // 1 − F(−t̃), t = −t̃), where it is smooth: G = a₂τ² + a₃τ³ + … (τ = t̃ + 1) near the cusp
+      // gives τ = w/√a₂ − (a₃/2a₂²) w² + O(w³); at w = 1, dt/dw = 2/G′ and
+      // d²t/dw² = 2/G′ − 4G″/G′³.
       const atStart = kind === CUSP_AT_START;
-      const cusp = atStart ? a : b;
-      const other = atStart ? b : a;
-      const sign = atStart ? 1 : -1;
-      const p0 = -sign;
-      const p1 = sign;
-      const m0 = (sign * Math.sqrt((2 * length) / cusp.bend)) / radius;
-      const m1 = (sign * 2 * length) / (radius * other.speed);
-      guess[0] = p0;
-      guess[1] = m0;
-      guess[2] = -3 * p0 - 2 * m0 + 3 * p1 - m1;
-      guess[3] = 2 * p0 + m0 - 2 * p1 + m1;
-      steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2);
-      if (steps > MAX_NEWTON_STEPS) steps = 0;
+      const cusp = atStart ? 0 : 4;
+      const other = atStart ? 4 : 0;
+      const mirror = atStart ? 1 : -1;
+      const a2 = (mirror * scale * (end[cusp + 2] as number)) / 2;
+      const a3 = (scale * (end[cusp + 3] as number)) / 6;
+      const g1 = scale * (end[other + 1] as number);
+      const g2 = mirror * scale * (end[other + 2] as number);
+      if (a2 > 0 && g1 > 0) {
+        derivatives[0] = -1;
+        derivatives[1] = 1 / Math.sqrt(a2);
+        derivatives[2] = -a3 / (a2 * a2);
+        derivatives[3] = 1;
+        derivatives[4] = 2 / g1;
+        derivatives[5] = 2 / g1 - (4 * g2) / (g1 * g1 * g1);
+        hermite(3, derivatives, guess);
+        if (!atStart) for (let k = 0; k < GUESS_SIZE; k++) guess[k] = -(guess[k] as number);
+        steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2);
+        if (steps > MAX_NEWTON_STEPS) steps = 0;
+      }
     }
     if (kind === REGULAR) {
-      // t(σ) with σ = (s − s₀)/length: dt/dσ = length/(r|P′|), d²t/dσ² = −length² v′/(r|P′|³).
-      const slopeA = a.rate / a.speed;
-      const slopeB = b.rate / b.speed;
-      quinticHermite(
-        -1,
-        length / (radius * a.speed),
-        (-length * length * slopeA) / (radius * a.speed * a.speed * a.speed),
-        1,
-        length / (radius * b.speed),
-        (-length * length * slopeB) / (radius * b.speed * b.speed * b.speed),
-        guess,
-        0,
-      );
+      // t(σ) as the septic Hermite of t = −1, 1 and t′ = 1/F′, t″ = −F″/F′³,
+      // t‴ = (3F″² − F′F‴)/F′⁵ at both ends (derivatives of the inverse function).
+      for (let e = 0; e < 2; e++) {
+        const f1 = scale * (end[4 * e + 1] as number);
+        const f2 = scale * (end[4 * e + 2] as number);
+        const f3 = scale * (end[4 * e + 3] as number);
+        const f1Cubed = f1 * f1 * f1;
+        derivatives[4 * e] = e === 0 ? -1 : 1;
+        derivatives[4 * e + 1] = 1 / f1;
+        derivatives[4 * e + 2] = -f2 / f1Cubed;
+        derivatives[4 * e + 3] = (3 * f2 * f2 - f1 * f3) / (f1Cubed * f1 * f1);
+      }
+      hermite(4, derivatives, guess);
       // The Newton steps per query; a cell needing more than MAX_NEWTON_STEPS is solved by the
       // bracketed loop instead.
       steps = newtonStepsNeeded(guess, coefficients, radius, length, 0);
@@ -528,9 +619,8 @@ class Builder {
     cells[o + 6] = radius;
     cells[o + 7] = kind;
     cells[o + 8] = steps;
-    for (let k = 0; k < 6; k++) cells[o + 9 + k] = guess[k] as number;
-    cells[o + 15] = 0;
-    for (let k = 0; k <= DEGREE; k++) cells[o + 16 + k] = coefficients[k] as number;
+    for (let k = 0; k < GUESS_SIZE; k++) cells[o + GUESS_OFFSET + k] = guess[k] as number;
+    for (let k = 0; k <= DEGREE; k++) cells[o + S_OFFSET + k] = coefficients[k] as number;
     for (let k = 1; k <= DEGREE; k++)
       cells[o + SLOPE_OFFSET + k - 1] = k * (coefficients[k] as number);
     return true;
@@ -668,7 +758,7 @@ class CellTable implements ArcLengthParametrization {
     const t = (v - (table[o + 5] as number)) / radius;
     // Clamped to the cell's own range, so rounding in S cannot step outside its neighbours'.
     const start = cellStart[lo] as number;
-    const value = start + radius * horner(table, o + 16, DEGREE, t);
+    const value = start + radius * horner(table, o + S_OFFSET, DEGREE, t);
     const end = cellStart[lo + 1] as number;
     return (value < start ? start : value > end ? end : value) as ArcLength;
   }
@@ -697,20 +787,20 @@ class CellTable implements ArcLengthParametrization {
     const kind = table[o + 7] as number;
     let t: number;
     if (kind === REGULAR) {
-      t = horner(table, o + 9, 5, sigma);
+      t = horner(table, o + GUESS_OFFSET, 7, sigma);
       for (let step = table[o + 8] as number; step > 0; step--) {
         t -=
-          (horner(table, o + 16, DEGREE, t) - target) /
+          (horner(table, o + S_OFFSET, DEGREE, t) - target) /
           horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && table[o + 8]! > 0) {
       // Fixed Newton steps from the √σ guess, counted at build time like a regular cell's.
-      t = cuspGuess(table, o + 9, sigma, kind === CUSP_AT_START);
+      t = cuspGuess(table, o + GUESS_OFFSET, sigma, kind === CUSP_AT_START);
       for (let step = table[o + 8] as number; step > 0; step--) {
         const slope = horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
         if (!(slope > 0)) break;
-        t -= (horner(table, o + 16, DEGREE, t) - target) / slope;
+        t -= (horner(table, o + S_OFFSET, DEGREE, t) - target) / slope;
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else {
@@ -722,7 +812,7 @@ class CellTable implements ArcLengthParametrization {
 
 /**
  * t ∈ [−1, 1] with S(t) = target on a cell touching a cusp. Near a cusp at the start
- * s − s₀ ≈ ½|P″|(u − a)², so t is smooth in w = √σ: the first guess is the cubic Hermite in w
+ * s − s₀ ≈ ½|P″|(u − a)², so t is smooth in w = √σ: the first guess is the quintic Hermite in w
  * stored at build time (mirrored for a cusp at the end); then Newton on the polynomial S, kept
  * in the bracket and bisecting when a step leaves it (Press et al., Numerical Recipes, 3rd ed.,
  * §9.4). Converges to PARAMETER_TOLERANCE in t, or until S is met to rounding.
@@ -738,13 +828,13 @@ function solveNearCusp(
   let hi = 1;
   let t =
     kind === CUSP_AT_START || kind === CUSP_AT_END
-      ? cuspGuess(cells, o + 9, sigma, kind === CUSP_AT_START)
+      ? cuspGuess(cells, o + GUESS_OFFSET, sigma, kind === CUSP_AT_START)
       : kind === ITERATE
-        ? horner(cells, o + 9, 5, sigma)
+        ? horner(cells, o + GUESS_OFFSET, 7, sigma)
         : 2 * sigma - 1;
   if (!(t > -1 && t < 1)) t = 2 * sigma - 1;
   for (let iteration = 0; iteration < 60; iteration++) {
-    const f = horner(cells, o + 16, DEGREE, t) - target;
+    const f = horner(cells, o + S_OFFSET, DEGREE, t) - target;
     // S met to rounding: done (near a cusp S′ → 0 and steps in t would dither at a few ulps).
     if (Math.abs(f) <= 4 * Number.EPSILON * Math.abs(target)) return t;
     if (f < 0) lo = t;
