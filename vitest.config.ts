@@ -10,6 +10,7 @@ const executablePath = findChromium() ?? '/usr/bin/chromium';
 //  - e2e: the production build served by `vite preview`, driven as a user would with Playwright.
 export default defineConfig({
   test: {
+    reporters: ['default', './tests/tooling/summary-reporter.ts'],
     projects: [
       {
         test: {
