@@ -216,7 +216,7 @@ const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boole
   horner(guess, o, 5, Math.sqrt(atStart ? sigma : 1 - sigma));
 
 /** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
-const CHECK_POINTS = [-0.9, -0.5, 0, 0.5, 0.9];
+const CHECK_POINTS = [-0.5, 0, 0.5];
 /** |t| error the fixed steps must reach: a few ulps of t ∈ [−1, 1] (u error ≤ r · this). */
 const NEWTON_TARGET = 1e-13;
 
@@ -387,7 +387,7 @@ export function createArcLengthParametrization(
   if (!(tolerance > 0)) throw new RangeError(`tolerance must be positive, got ${tolerance}`);
   const builder = new Builder(curve, ACCEPT_FACTOR * tolerance, options.maxDepth ?? 40);
   builder.run();
-  return new CellTable(curve, tolerance, CELL_SCRATCH.slice(0, builder.used), {
+  return new CellTable(curve, tolerance, builder.used / CELL_STRIDE, {
     points: 0,
     firstDerivatives: builder.firstDerivatives,
     secondDerivatives: builder.secondDerivatives,
@@ -696,52 +696,68 @@ class Builder {
   }
 }
 
-/** The built table and its queries (see the file comment). Immutable once constructed. */
+/** Buckets of the uniform index over [0, L] per cell. */
+const BUCKETS_PER_CELL = 4;
+
+/**
+ * The built table and its queries (see the file comment). Immutable once constructed. One
+ * Float64Array holds it all (a single allocation per build): the cells (CELL_STRIDE numbers
+ * each, layout in Builder), then the cell start lengths s₀ … s_count (s_count = L), then the
+ * uniform index (the cell of s = k·L/B for k = 0 … B).
+ */
 class CellTable implements ArcLengthParametrization {
   readonly length: ArcLength;
-  readonly cells: number;
   readonly cuspCells: number;
-  private readonly cellStart: Float64Array;
-  private readonly bucketCell: Int32Array;
+  private readonly table: Float64Array;
+  /** Where the start lengths begin in `table`. */
+  private readonly starts: number;
+  /** Where the index begins in `table`. */
+  private readonly index: number;
   private readonly bucketScale: number;
 
+  /** Copies the first `cells` cells of the build scratch into the table. */
   constructor(
     readonly curve: Curve,
     readonly tolerance: number,
-    private readonly table: Float64Array,
+    readonly cells: number,
     readonly evaluations: Evaluations,
   ) {
-    const count = table.length / CELL_STRIDE;
-    const cellStart = new Float64Array(count + 1);
-    let cuspCells = 0;
-    for (let i = 0; i < count; i++) {
-      const o = i * CELL_STRIDE;
-      table[o + 2] = cellStart[i] as number;
-      cellStart[i + 1] = (cellStart[i] as number) + (table[o + 3] as number);
-      if (table[o + 7] !== REGULAR && table[o + 7] !== ITERATE) cuspCells++;
-    }
-    const total = cellStart[count] as number;
+    const count = cells;
     // Uniform index over [0, L]: bucket k holds the cell containing s = k·L/B, so a query walks
     // at most a step or two forward from it. B = 4 × cells keeps the walk short for any spacing.
-    const buckets = Math.max(1, 4 * count);
-    const bucketCell = new Int32Array(buckets + 1);
+    const buckets = Math.max(1, BUCKETS_PER_CELL * count);
+    const starts = count * CELL_STRIDE;
+    const index = starts + count + 1;
+    const table = new Float64Array(index + buckets + 1);
+    const scratch = CELL_SCRATCH;
+    for (let k = 0; k < starts; k++) table[k] = scratch[k] as number;
+    let cuspCells = 0;
+    let total = 0;
+    for (let i = 0; i < count; i++) {
+      const o = i * CELL_STRIDE;
+      table[o + 2] = total;
+      table[starts + i] = total;
+      total += table[o + 3] as number;
+      if (table[o + 7] !== REGULAR && table[o + 7] !== ITERATE) cuspCells++;
+    }
+    table[starts + count] = total;
     for (let k = 0, i = 0; k <= buckets; k++) {
       const s = (k * total) / buckets;
-      while (i < count - 1 && s >= (cellStart[i + 1] as number)) i++;
-      bucketCell[k] = i;
+      while (i < count - 1 && s >= (table[starts + i + 1] as number)) i++;
+      table[index + k] = i;
     }
     this.length = total as ArcLength;
-    this.cells = count;
     this.cuspCells = cuspCells;
-    this.cellStart = cellStart;
-    this.bucketCell = bucketCell;
+    this.table = table;
+    this.starts = starts;
+    this.index = index;
     this.bucketScale = total > 0 ? buckets / total : 0;
     Object.freeze(this);
   }
 
   arcLengthAt(u: Parameter): ArcLength {
     requireFinite(u, 'u');
-    const { table, cellStart, cells: count } = this;
+    const { table, starts, cells: count } = this;
     if (count === 0) return 0 as ArcLength;
     const v = u < 0 ? 0 : u > 1 ? 1 : u;
     let lo = 0;
@@ -752,14 +768,14 @@ class CellTable implements ArcLengthParametrization {
       else hi = mid - 1;
     }
     const o = lo * CELL_STRIDE;
-    if (v >= (table[o + 1] as number)) return cellStart[lo + 1] as ArcLength;
-    if (v <= (table[o] as number)) return cellStart[lo] as ArcLength;
+    if (v >= (table[o + 1] as number)) return table[starts + lo + 1] as ArcLength;
+    if (v <= (table[o] as number)) return table[starts + lo] as ArcLength;
     const radius = table[o + 6] as number;
     const t = (v - (table[o + 5] as number)) / radius;
     // Clamped to the cell's own range, so rounding in S cannot step outside its neighbours'.
-    const start = cellStart[lo] as number;
+    const start = table[starts + lo] as number;
     const value = start + radius * horner(table, o + S_OFFSET, DEGREE, t);
-    const end = cellStart[lo + 1] as number;
+    const end = table[starts + lo + 1] as number;
     return (value < start ? start : value > end ? end : value) as ArcLength;
   }
 
@@ -774,11 +790,11 @@ class CellTable implements ArcLengthParametrization {
   private parameterAt(s: number): number {
     const total = this.length;
     if (!(total > 0)) return 0;
-    const { table, cellStart } = this;
+    const { table, starts } = this;
     const last = this.cells - 1;
     const x = s < 0 ? 0 : s > total ? total : s;
-    let i = this.bucketCell[(x * this.bucketScale) | 0] as number;
-    while (i < last && x >= (cellStart[i + 1] as number)) i++;
+    let i = (table[this.index + ((x * this.bucketScale) | 0)] as number) | 0;
+    while (i < last && x >= (table[starts + i + 1] as number)) i++;
     const o = i * CELL_STRIDE;
     const offset = x - (table[o + 2] as number);
     const sigma = offset * (table[o + 4] as number);
