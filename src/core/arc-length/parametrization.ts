@@ -23,9 +23,9 @@
  * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
  * index over [0, L] finds the cell in O(1); a septic Hermite in s matching u and its first three
  * derivatives at the cell's ends (du/ds = 1/|P′|, …, taken from the cell's own polynomial S, so
- * exactly those of the function being inverted) gives a first u, and 1–3 Newton
+ * exactly those of the function being inverted) gives a first u, and 1–4 Newton
  * steps on the polynomial r S(t) = s − s₀ finish it (as many as the build found necessary by
- * running them at five points of the cell; a cell needing more than 3 is split): quadratic
+ * running them at three points of the cell; a cell needing more than 4 is split): quadratic
  * convergence, no curve evaluation. Cells touching a cusp (du/ds infinite there) start from a
  * quintic Hermite in w = √σ, which follows the square-root shape of s near the cusp, and take their
  * fixed steps the same way (only a cell at the depth limit or past the budget iterates bracketed
@@ -209,7 +209,7 @@ const CUSP_AT_END = 2;
 const CUSP_AT_BOTH = 3;
 /** A regular cell whose septic guess is too rough for a few Newton steps. */
 const ITERATE = 4;
-const MAX_NEWTON_STEPS = 3;
+const MAX_NEWTON_STEPS = 4;
 
 /** t from the quintic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
 const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
