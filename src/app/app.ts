@@ -405,7 +405,7 @@ export async function startApp(
 
   const autoplay = options.autoplay ?? !prefersReducedMotion();
   if (autoplay) playback.play();
-  // The first frame is drawn right away, not one animation frame later; then the panels.
+  viewport.resize();
   tick(performance.now());
   await new Promise((resolve) => setTimeout(resolve, 0));
   mountPanels();

@@ -71,6 +71,7 @@ export class Viewport {
   readonly #resizeObserver: ResizeObserver;
   readonly #renderListeners = new Set<() => void>();
   #dirty = true;
+  readonly #size = new Vector2();
 
   constructor(container: HTMLElement, options: { antialias?: boolean } = {}) {
     this.#container = container;
@@ -147,6 +148,11 @@ export class Viewport {
   resize(): void {
     const width = Math.max(1, this.#container.clientWidth);
     const height = Math.max(1, this.#container.clientHeight);
+    // Setting a canvas's size, even to the same value, reallocates its drawing buffer (hundreds of
+    // milliseconds in software WebGL): the observer's first call, at the size the constructor
+    // already set, must not do it again.
+    const size = this.renderer.getSize(this.#size);
+    if (size.x === width && size.y === height && this.camera.aspect === width / height) return;
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
