@@ -151,27 +151,40 @@ export function mountTimelineBar(
   );
   container.append(root);
 
-  // Playback calls this every animation frame: touch the DOM only when what it shows changes.
-  let shown = '';
+  // Playback calls this every animation frame: touch the DOM only where what it shows changes
+  // (while playing that is the readout, and the scrub position once per whole frame).
+  let shownState = '';
+  let shownWhole = '';
+  let shownReadout = '';
   const render = (): void => {
     const { frames, fps, loop: looping } = store.scene.timeline;
     const frame = playback.frame;
     const whole = Math.round(frame);
-    const key = `${whole}|${frames}|${fps}|${looping}|${playback.playing}|${frame.toFixed(2)}`;
-    if (key === shown) return;
-    shown = key;
-    scrub.max = String(frames);
-    if (scrub.value !== String(whole)) scrub.value = String(whole);
-    scrub.setAttribute('aria-valuetext', `frame ${whole} of ${frames}`);
-    readout.textContent = `Frame ${whole} / ${frames} · ${formatSeconds(frame / fps)} / ${formatSeconds(frames / fps)}`;
-    play.textContent = playback.playing ? '❚❚' : '▶';
-    const playTitle = playback.playing ? 'Pause (Space)' : 'Play (Space)';
-    play.title = playTitle;
-    play.setAttribute('aria-label', playTitle);
-    play.setAttribute('aria-pressed', String(playback.playing));
-    loop.setAttribute('aria-pressed', String(looping));
-    if (document.activeElement !== framesInput) framesInput.value = String(frames);
-    if (document.activeElement !== fpsInput) fpsInput.value = String(fps);
+    const state = `${frames}|${fps}|${looping}|${playback.playing}`;
+    if (state !== shownState) {
+      shownState = state;
+      shownWhole = '';
+      scrub.max = String(frames);
+      play.textContent = playback.playing ? '❚❚' : '▶';
+      const playTitle = playback.playing ? 'Pause (Space)' : 'Play (Space)';
+      play.title = playTitle;
+      play.setAttribute('aria-label', playTitle);
+      play.setAttribute('aria-pressed', String(playback.playing));
+      loop.setAttribute('aria-pressed', String(looping));
+      if (document.activeElement !== framesInput) framesInput.value = String(frames);
+      if (document.activeElement !== fpsInput) fpsInput.value = String(fps);
+    }
+    const wholeText = String(whole);
+    if (wholeText !== shownWhole) {
+      shownWhole = wholeText;
+      if (scrub.value !== wholeText) scrub.value = wholeText;
+      scrub.setAttribute('aria-valuetext', `frame ${whole} of ${frames}`);
+    }
+    const readoutText = `Frame ${whole} / ${frames} · ${formatSeconds(frame / fps)} / ${formatSeconds(frames / fps)}`;
+    if (readoutText !== shownReadout) {
+      shownReadout = readoutText;
+      readout.textContent = readoutText;
+    }
   };
   render();
   const unsubscribers = [playback.onChange(render), store.subscribe(render)];
