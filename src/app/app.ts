@@ -22,14 +22,7 @@ import type { AppContext } from '../ui/context';
 import { element } from '../ui/dom';
 import { EditorState } from '../ui/editor-state';
 import { createNotices, type Notices } from '../ui/notices';
-import { mountArcLengthPanel } from '../ui/panels/arc-length-panel';
-import { mountFittingPanel } from '../ui/panels/fitting-panel';
-import { mountOrientationPanel } from '../ui/panels/orientation-panel';
-import { mountSpeedPanel } from '../ui/panels/speed-panel';
-import { mountPointInspector } from '../ui/point-inspector';
-import { mountSceneSettings } from '../ui/scene-settings';
 import { deletePoint, insertAfter, removeCurve, setTimeline, setView } from '../ui/scene-edits';
-import { mountSidePanel, type SidePanel } from '../ui/side-panel';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { activeCurveId, mountToolbar } from '../ui/toolbar';
 import { addCurve, attachEditor } from './editor';
@@ -280,25 +273,15 @@ export async function startApp(
   }
 
   // The side panel's column is reserved by the layout; its panels (which compute every
-  // arc-length method of the curve) are mounted right after the first frame is on screen.
-  let mountPanels = (): void => undefined;
+  // arc-length method of the curve) are loaded and mounted right after the first frame is on
+  // screen, from their own chunk (side-panels.ts).
+  let mountPanels = async (): Promise<void> => undefined;
   if (!sharing.embed) {
     const toolbar = toolbarSlot;
     mountToolbar(toolbar, store, editor, actions);
-    mountPanels = () => {
-      const side: SidePanel = mountSidePanel(
-        main,
-        context,
-        [
-          { id: 'arc-length', label: 'Arc length', mount: mountArcLengthPanel },
-          { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
-          { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
-          { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
-          { id: 'scene', label: 'Scene', mount: mountSceneSettings },
-        ],
-        'arc-length',
-      );
-      mountPointInspector(side.header, store, editor, actions);
+    mountPanels = async () => {
+      const { mountSidePanels } = await import('./side-panels');
+      mountSidePanels(main, context, store, editor, actions);
     };
     attachEditor(viewport, store, editor, notify);
     attachKeyboard(window, {
@@ -405,10 +388,14 @@ export async function startApp(
 
   const autoplay = options.autoplay ?? !prefersReducedMotion();
   if (autoplay) playback.play();
+  // The first frame is drawn right away, not one animation frame later; then the panels. The
+  // toolbar and the timeline took their height from the view since it was created: measure it
+  // again first, so the first frame has the final size and the resize observer's first call
+  // (which would reallocate the drawing buffer behind the first frame's draw) finds nothing to do.
   viewport.resize();
   tick(performance.now());
   await new Promise((resolve) => setTimeout(resolve, 0));
-  mountPanels();
+  await mountPanels();
 
   return {
     get frames() {
