@@ -6,15 +6,10 @@
  * change, the size follows the camera so beads stay visible at any zoom.
  */
 import {
-  DynamicDrawUsage,
   Group,
-  InstancedMesh,
-  Matrix4,
+  type InstancedMesh,
   IcosahedronGeometry,
-  MeshLambertMaterial,
-  Quaternion,
-  Vector3,
-  type BufferGeometry,
+  type Vector3,
   type PerspectiveCamera,
 } from 'three';
 import type { Vec3 } from '../core/vector';
@@ -23,6 +18,7 @@ import { beadsOfCurve } from '../sim/evaluate';
 import type { LayerContext } from './layer';
 import type { CameraAwareLayer } from './viewport';
 import { screenUnit } from './screen-scale';
+import { InstancedPoints } from './instanced-points';
 
 /** Equal Δu beads: warm orange. Equal Δs beads: blue. Chosen to stay apart for colour-blind eyes. */
 export const EQUAL_U_COLOR = '#e8771a';
@@ -40,84 +36,6 @@ export interface BeadLayer extends CameraAwareLayer {
 /** Above this many beads in all, each bead is drawn with 20 triangles instead of 80. */
 export const MANY_BEADS = 400;
 
-const matrix = new Matrix4();
-const position = new Vector3();
-const scale = new Vector3();
-const identity = new Quaternion();
-
-class BeadSetMesh {
-  mesh: InstancedMesh;
-  /** Float64, so tests can check the spacing to the parametrization's own bound. */
-  centres = new Float64Array(0);
-  count = 0;
-  readonly #parent: Group;
-  #geometry: BufferGeometry;
-  readonly #material: MeshLambertMaterial;
-  readonly #name: string;
-
-  constructor(parent: Group, geometry: BufferGeometry, color: string, name: string) {
-    this.#parent = parent;
-    this.#geometry = geometry;
-    this.#material = new MeshLambertMaterial({ color });
-    this.#name = name;
-    this.mesh = this.#create(64);
-  }
-
-  #create(capacity: number): InstancedMesh {
-    const mesh = new InstancedMesh(this.#geometry, this.#material, capacity);
-    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
-    mesh.name = this.#name;
-    mesh.count = 0;
-    // Instances span the whole curve; the mesh's own bounds would be the unit sphere.
-    mesh.frustumCulled = false;
-    this.#parent.add(mesh);
-    return mesh;
-  }
-
-  /** Swaps the bead shape (the mesh is rebuilt; positions are rewritten by the next `place`). */
-  setGeometry(geometry: BufferGeometry): void {
-    if (geometry === this.#geometry) return;
-    this.#geometry = geometry;
-    this.mesh.geometry = geometry;
-  }
-
-  setCentres(points: readonly Vec3[]): void {
-    if (points.length > this.mesh.instanceMatrix.count) {
-      this.#parent.remove(this.mesh);
-      this.mesh.dispose();
-      this.mesh = this.#create(Math.max(points.length, this.mesh.instanceMatrix.count * 2));
-    }
-    if (this.centres.length < points.length * 3) this.centres = new Float64Array(points.length * 3);
-    points.forEach((p, i) => this.centres.set(p, i * 3));
-    this.count = points.length;
-  }
-
-  /** Writes the instance matrices for beads of world radius `radius`. */
-  place(radius: number): void {
-    const c = this.centres;
-    scale.set(radius, radius, radius);
-    for (let i = 0; i < this.count; i += 1) {
-      position.set(c[i * 3]!, c[i * 3 + 1]!, c[i * 3 + 2]!);
-      this.mesh.setMatrixAt(i, matrix.compose(position, identity, scale));
-    }
-    this.mesh.count = this.count;
-    this.mesh.instanceMatrix.needsUpdate = true;
-  }
-
-  positions(): Vec3[] {
-    const out: Vec3[] = [];
-    for (let i = 0; i < this.count; i += 1) {
-      out.push([this.centres[i * 3]!, this.centres[i * 3 + 1]!, this.centres[i * 3 + 2]!]);
-    }
-    return out;
-  }
-
-  dispose(): void {
-    this.mesh.dispose();
-    this.#material.dispose();
-  }
-}
-
 export function createBeadLayer(): BeadLayer {
   const object = new Group();
   object.name = 'beads';
@@ -126,9 +44,9 @@ export function createBeadLayer(): BeadLayer {
   const round = new IcosahedronGeometry(1, 1);
   const cheap = new IcosahedronGeometry(1, 0);
   const geometry = round;
-  const sets: Record<BeadSet, BeadSetMesh> = {
-    equalU: new BeadSetMesh(object, geometry, EQUAL_U_COLOR, 'beads at equal Δu'),
-    equalS: new BeadSetMesh(object, geometry, EQUAL_S_COLOR, 'beads at equal Δs'),
+  const sets: Record<BeadSet, InstancedPoints> = {
+    equalU: new InstancedPoints(object, geometry, EQUAL_U_COLOR, 'beads at equal Δu', 64),
+    equalS: new InstancedPoints(object, geometry, EQUAL_S_COLOR, 'beads at equal Δs', 64),
   };
   let scene: Scene | null = null;
   let dirty = true;

@@ -11,22 +11,17 @@
  */
 import {
   BufferGeometry,
-  DynamicDrawUsage,
   Float32BufferAttribute,
   Group,
-  InstancedMesh,
   Line,
   LineBasicMaterial,
   LineDashedMaterial,
   LineSegments,
-  Matrix4,
   Mesh,
   MeshBasicMaterial,
-  MeshLambertMaterial,
-  Quaternion,
   SphereGeometry,
   BoxGeometry,
-  Vector3,
+  type Vector3,
   type PerspectiveCamera,
 } from 'three';
 import {
@@ -39,6 +34,7 @@ import type { Vec3 } from '../core/vector';
 import type { FitSpec, Scene } from '../sim/scene';
 import type { LayerContext, SceneLayer } from './layer';
 import { screenUnit } from './screen-scale';
+import { InstancedPoints } from './instanced-points';
 
 export const FIT_CURVE_COLOR = '#7048e8';
 export const FIT_CONTROL_COLOR = '#212529';
@@ -79,62 +75,6 @@ function fitOf(spec: FitSpec): BSplineFit {
     fits.set(spec, fit);
   }
   return fit;
-}
-
-const matrix = new Matrix4();
-const position = new Vector3();
-const scale = new Vector3();
-const identity = new Quaternion();
-
-class InstancedPoints {
-  mesh: InstancedMesh;
-  points: Vec3[] = [];
-  readonly #parent: Group;
-  readonly #geometry: BufferGeometry;
-  readonly #material: MeshLambertMaterial;
-  readonly #name: string;
-
-  constructor(parent: Group, geometry: BufferGeometry, color: string, name: string) {
-    this.#parent = parent;
-    this.#geometry = geometry;
-    this.#material = new MeshLambertMaterial({ color });
-    this.#name = name;
-    this.mesh = this.#create(16);
-  }
-
-  #create(capacity: number): InstancedMesh {
-    const mesh = new InstancedMesh(this.#geometry, this.#material, capacity);
-    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
-    mesh.name = this.#name;
-    mesh.count = 0;
-    mesh.frustumCulled = false;
-    this.#parent.add(mesh);
-    return mesh;
-  }
-
-  set(points: readonly Vec3[]): void {
-    if (points.length > this.mesh.instanceMatrix.count) {
-      this.#parent.remove(this.mesh);
-      this.mesh.dispose();
-      this.mesh = this.#create(Math.max(points.length, this.mesh.instanceMatrix.count * 2));
-    }
-    this.points = [...points];
-  }
-
-  place(size: number): void {
-    scale.set(size, size, size);
-    this.points.forEach((p, i) => {
-      position.set(p[0], p[1], p[2]);
-      this.mesh.setMatrixAt(i, matrix.compose(position, identity, scale));
-    });
-    this.mesh.count = this.points.length;
-    this.mesh.instanceMatrix.needsUpdate = true;
-  }
-
-  dispose(): void {
-    this.mesh.dispose();
-    this.#material.dispose();
-  }
 }
 
 function setLine(geometry: BufferGeometry, points: readonly Vec3[]): void {
@@ -184,20 +124,20 @@ export function createFitLayer(): FitLayer {
   function rebuild(next: FitSpec | null): void {
     const result = next && next.samples.length > 0 ? fitOf(next) : null;
     fit = result?.ok ? result : null;
-    samples.set(next ? next.samples.map((s) => s.p) : []);
+    samples.setCentres(next ? next.samples.map((s) => s.p) : []);
     if (fit) {
       const [start, end] = fit.timeRange;
       curvePoints = [];
       for (let i = 0; i <= CURVE_POINTS; i++) {
         curvePoints.push(fittedPosition(fit, start + ((end - start) * i) / CURVE_POINTS));
       }
-      controls.set(fit.controlPoints);
+      controls.setCentres(fit.controlPoints);
       const residualEnds: Vec3[] = [];
       next!.samples.forEach((s) => residualEnds.push(s.p, fittedPosition(fit!, s.t)));
       setLine(residualGeometry, residualEnds);
     } else {
       curvePoints = [];
-      controls.set([]);
+      controls.setCentres([]);
       setLine(residualGeometry, []);
     }
     setLine(curveGeometry, curvePoints);
@@ -241,7 +181,7 @@ export function createFitLayer(): FitLayer {
     state: () => ({
       curve: [...curvePoints],
       controlPoints: fit ? [...fit.controlPoints] : [],
-      samples: [...samples.points],
+      samples: samples.positions(),
       marker: markerPoint,
     }),
     dispose() {
