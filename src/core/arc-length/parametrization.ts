@@ -84,6 +84,7 @@ export interface ArcLengthParametrization {
 const NODE_COUNT = 7;
 const GAUSS = gaussLegendreRule(NODE_COUNT);
 const NODES = GAUSS.nodes;
+const GAUSS_WEIGHTS: readonly number[] = Array.from(GAUSS.weights);
 const DATA = NODE_COUNT + 4; // node values + value and slope at each end
 const DEGREE = DATA; // S has degree DATA (the speed model one less)
 /** Where the first guess t(σ) (or t(w) near a cusp) starts in a cell, after its header. */
@@ -92,8 +93,6 @@ const GUESS_OFFSET = 9;
 const GUESS_SIZE = 8;
 /** Where S starts in a cell, after the header and the guess. */
 const S_OFFSET = GUESS_OFFSET + GUESS_SIZE;
-/** Where S′ starts in a cell, after the header and S. */
-const SLOPE_OFFSET = S_OFFSET + DEGREE + 1;
 
 /** Inverse of a small dense matrix by Gauss–Jordan elimination with partial pivoting. */
 function invert(matrix: readonly (readonly number[])[]): number[][] {
@@ -146,19 +145,58 @@ const MODEL = integralMatrix([
   [1, 0],
   [1, 1],
 ]);
-/** Flattened row-major (DEGREE + 1) × DATA. */
-const MODEL_FLAT = Float64Array.from(MODEL.flat());
-/** S_model(0) − S_values-only(0) as a row over the data (the slope entries of the latter are 0). */
-const ESTIMATE_POINTS = [-0.5, 0, 0.5];
+
+// The Gauss nodes are symmetric about 0, so the data split into parts even and odd under
+// t → −t (EVEN_SIZE + ODD_SIZE numbers, `v` below): E = [f(−1) + f(1), f′(−1) − f′(1),
+// f(xᵢ) + f(−xᵢ) for the three pairs, f(0)], O = [f(1) − f(−1), f′(1) + f′(−1),
+// f(−xᵢ) … as f(xᵢ) − f(−xᵢ)… for xᵢ > 0 in the same pair order]. An even speed model integrates
+// to the odd powers of S and an odd one to the even powers, so each coefficient of S but the
+// constant needs one half of v: about half the multiplications of the dense product.
+const EVEN_SIZE = 6;
+const ODD_SIZE = 5;
+const PAIRS = 3;
+
+/** A row over the data as a row over v = [E, O] (so row · data = row′ · v). */
+function splitRow(row: readonly number[]): number[] {
+  const out = new Array<number>(EVEN_SIZE + ODD_SIZE).fill(0);
+  const last = NODE_COUNT + 2;
+  out[0] = 0.5 * ((row[0] as number) + (row[last] as number));
+  out[1] = 0.5 * ((row[1] as number) - (row[last + 1] as number));
+  out[EVEN_SIZE] = 0.5 * ((row[last] as number) - (row[0] as number));
+  out[EVEN_SIZE + 1] = 0.5 * ((row[1] as number) + (row[last + 1] as number));
+  for (let i = 0; i < PAIRS; i++) {
+    const low = row[2 + i] as number;
+    const high = row[2 + NODE_COUNT - 1 - i] as number;
+    out[2 + i] = 0.5 * (low + high);
+    out[EVEN_SIZE + 2 + i] = 0.5 * (high - low);
+  }
+  out[EVEN_SIZE - 1] = row[2 + PAIRS] as number;
+  return out;
+}
+
+/** The largest entry of `row` in [from, to), for the parity checks below. */
+const largest = (row: readonly number[], from: number, to: number): number =>
+  Math.max(...row.slice(from, to).map(Math.abs));
+
 /**
- * Rows over the data, at each t of ESTIMATE_POINTS in turn: S_model(t) − S_values-only(t), then
- * the model's speed S′(t).
+ * S's coefficients as products with v: coefficient k uses v[MODEL_FROM[k] … MODEL_TO[k]) of row k
+ * of MODEL_SPLIT (odd k the even half, even k ≥ 2 the odd half, k = 0 both).
+ */
+const MODEL_SPLIT: readonly number[] = MODEL.flatMap(splitRow);
+const MODEL_FROM = MODEL.map((_, k) => (k % 2 === 1 || k === 0 ? 0 : EVEN_SIZE));
+const MODEL_TO = MODEL.map((_, k) => (k % 2 === 1 ? EVEN_SIZE : EVEN_SIZE + ODD_SIZE));
+
+/**
+ * The error estimate's rows over v (see `fit`): the gap S_model − S_values-only at t = 0 is
+ * A = Aₑ + Aₒ; at t = ±½ it is A ± Bₑ + Bₒ; the model's speed at 0 is pₑ(0) and at ±½ it is
+ * pₑ(½) ± pₒ(½) (subscripts: the half of v a row uses). Rows in the order Aₑ, Bₑ, pₑ(0), pₑ(½)
+ * (EVEN_SIZE each), then Aₒ, Bₒ, pₒ(½) (ODD_SIZE each).
  */
 const ESTIMATE_ROWS = (() => {
   const valuesOnly = integralMatrix([[-1, 0], ...NODES.map((t) => [t, 0] as const), [1, 0]]);
   const valueColumns = [0, ...NODES.map((_, i) => 2 + i), NODE_COUNT + 2];
-  const rows: number[] = [];
-  for (const t of ESTIMATE_POINTS) {
+  /** Rows over the data of the gap and of the model's speed at t. */
+  const at = (t: number) => {
     const gap = new Array<number>(DATA).fill(0);
     const slope = new Array<number>(DATA).fill(0);
     MODEL.forEach((row, k) => {
@@ -170,10 +208,88 @@ const ESTIMATE_ROWS = (() => {
     valuesOnly.forEach((row, k) => {
       valueColumns.forEach((column, i) => (gap[column]! -= row[i]! * t ** k));
     });
-    rows.push(...gap, ...slope);
-  }
-  return Float64Array.from(rows);
+    return { gap: splitRow(gap), speed: splitRow(slope) };
+  };
+  const zero = at(0);
+  const half = at(0.5);
+  const minusHalf = at(-0.5);
+  const even = (row: readonly number[]) => row.slice(0, EVEN_SIZE);
+  const odd = (row: readonly number[]) => row.slice(EVEN_SIZE);
+  const minus = (x: readonly number[], y: readonly number[]) => x.map((v, i) => v - y[i]!);
+  const rows = [
+    even(zero.gap),
+    minus(even(half.gap), even(zero.gap)),
+    even(zero.speed),
+    even(half.speed),
+    odd(zero.gap),
+    minus(odd(half.gap), odd(zero.gap)),
+    odd(half.speed),
+  ];
+  // The structure used: p(0) has no odd part, and at −½ the even halves change sign.
+  const scale = largest(zero.gap.concat(half.gap, half.speed), 0, 3 * DATA);
+  const mismatch = Math.max(
+    largest(zero.speed, EVEN_SIZE, DATA) / scale,
+    largest(minus(minus(even(zero.gap), rows[1]!), even(minusHalf.gap)), 0, EVEN_SIZE) / scale,
+    largest(minus(odd(half.gap), odd(minusHalf.gap)), 0, ODD_SIZE) / scale,
+    largest(minus(even(half.speed), even(minusHalf.speed)), 0, EVEN_SIZE) / scale,
+    largest(
+      odd(half.speed).map((v, i) => v + odd(minusHalf.speed)[i]!),
+      0,
+      ODD_SIZE,
+    ) / scale,
+  );
+  if (!(mismatch < 1e-12)) throw new Error(`speed model lost its symmetry (${mismatch})`);
+  return rows.flat();
 })();
+(() => {
+  // The halves MODEL_FROM/TO skip must be zero.
+  const scale = largest(MODEL_SPLIT, 0, MODEL_SPLIT.length);
+  let skipped = 0;
+  MODEL.forEach((_, k) => {
+    const row = MODEL_SPLIT.slice(k * DATA, (k + 1) * DATA);
+    skipped = Math.max(skipped, largest(row, 0, MODEL_FROM[k]!), largest(row, MODEL_TO[k]!, DATA));
+  });
+  if (!(skipped < 1e-12 * scale)) throw new Error(`speed model lost its parity (${skipped})`);
+})();
+/**
+ * The model's f″ and f‴ (f = S′, the speed in t) at t = 1 as rows over v, even half then odd
+ * half (END_ROWS[0 … DATA) for f″, [DATA … 2·DATA) for f‴). At t = −1 the even half of f″ and the
+ * odd half of f‴ keep their sign and the others flip. Together with the data (f and f′ at the
+ * ends are data), they give S′, S″, S‴ and S⁗ at both ends without evaluating S.
+ */
+const END_ROWS = (() => {
+  const derivativeAt = (t: number, order: number) =>
+    splitRow(
+      Array.from({ length: DATA }, (_, j) =>
+        MODEL.reduce((sum, row, k) => {
+          if (k < order + 1) return sum;
+          let factor = 1;
+          for (let i = 0; i < order + 1; i++) factor *= k - i;
+          return sum + factor * row[j]! * t ** (k - order - 1);
+        }, 0),
+      ),
+    );
+  const second = derivativeAt(1, 2);
+  const third = derivativeAt(1, 3);
+  const check = (at1: readonly number[], atMinus1: readonly number[], evenSign: number) =>
+    Math.max(
+      ...at1.map((v, i) => Math.abs((i < EVEN_SIZE ? evenSign : -evenSign) * v - atMinus1[i]!)),
+    ) / largest(at1, 0, DATA);
+  const mismatch = Math.max(
+    check(second, derivativeAt(-1, 2), 1),
+    check(third, derivativeAt(-1, 3), -1),
+  );
+  if (!(mismatch < 1e-12)) throw new Error(`speed model lost its symmetry (${mismatch})`);
+  return [...second, ...third];
+})();
+/**
+ * A failing cell whose end speeds differ by more than this factor is cut unequally: speed falling
+ * towards one end (a sharp turn, a near-cusp) puts the difficulty there, and equal parts would
+ * refine the smooth side too.
+ */
+const LEAN_RATIO = 4;
+/** Where such a cell is cut: this fraction of its width from its slow end. */
+const LEAN_SPLIT = 1 / 3;
 /** Cells per piece between breakpoints to start from (a smooth cubic needs about 4). */
 const INITIAL_CELLS = 4;
 /** A cell is accepted when the estimate is at most this many times the tolerance. */
@@ -189,18 +305,23 @@ const MAX_PARTS = 4;
 /** Order in h of the estimate (the values-only model's error), used to predict the split. */
 const ESTIMATE_ORDER = NODE_COUNT + 2;
 
-// Build scratch, shared: a build runs to completion without re-entering itself.
-let CELL_SCRATCH = new Float64Array(64 * (S_OFFSET + 2 * DEGREE + 1));
-let PIECE_SCRATCH = new Float64Array(16 * NODE_COUNT);
+// Build scratch, shared: a build runs to completion without re-entering itself. Plain arrays of
+// doubles throughout, so the polynomial helpers see one element kind (typed arrays and arrays
+// mixed would make them polymorphic).
+function zeros(length: number): number[] {
+  return new Array<number>(length).fill(0.5).fill(0);
+}
+let PIECE_SCRATCH = zeros(16 * NODE_COUNT);
 /** Node speeds per subdivision depth: a cell's samples live until its refine returns. */
-const SPEEDS_AT_DEPTH: Float64Array[] = [];
-const DATA_SCRATCH = new Float64Array(DATA);
-const COEFFICIENT_SCRATCH = new Float64Array(DEGREE + 1);
-const GUESS_SCRATCH = new Float64Array(GUESS_SIZE);
-/** S and its first three derivatives at t = −1, then at t = 1. */
-const END_SCRATCH = new Float64Array(8);
+const SPEEDS_AT_DEPTH: number[][] = [];
+/** The data of the cell being fitted, split by parity (see EVEN_SIZE). */
+const V_SCRATCH = zeros(DATA);
+const COEFFICIENT_SCRATCH = zeros(DEGREE + 1);
+const GUESS_SCRATCH = zeros(GUESS_SIZE);
+/** S and its first three derivatives (in t) at t = −1, then at t = 1. */
+const END_SCRATCH = zeros(8);
 
-const CELL_STRIDE = SLOPE_OFFSET + DEGREE; // header, guess, S, S′: layout in Builder
+const CELL_STRIDE = S_OFFSET + DEGREE + 1; // header, guess, S: layout in Builder
 
 // Cell kinds.
 const REGULAR = 0;
@@ -211,26 +332,33 @@ const CUSP_AT_BOTH = 3;
 const ITERATE = 4;
 const MAX_NEWTON_STEPS = 4;
 
-/** t from the quintic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
-const cuspGuess = (guess: Float64Array, o: number, sigma: number, atStart: boolean): number =>
-  horner(guess, o, 5, Math.sqrt(atStart ? sigma : 1 - sigma));
+/** t from the septic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
+const cuspGuess = (guess: readonly number[], o: number, sigma: number, atStart: boolean): number =>
+  horner(guess, o, 7, Math.sqrt(atStart ? sigma : 1 - sigma));
 
 /** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
 const CHECK_POINTS = [-0.5, 0, 0.5];
-/** |t| error the fixed steps must reach: a few ulps of t ∈ [−1, 1] (u error ≤ r · this). */
-const NEWTON_TARGET = 1e-13;
+/**
+ * Share of the tolerance the fixed Newton steps may leave in u (the rest is the speed model's):
+ * they must bring t within NEWTON_SHARE · tolerance / r of the root of the cell's polynomial.
+ */
+const NEWTON_SHARE = 1 / 8;
+/** Tightest |t| error the steps are asked for: a few hundred ulps of t ∈ [−1, 1]. */
+const NEWTON_TARGET_FLOOR = 1e-13;
 
 /**
- * Newton steps a query on this cell needs, found by running them at CHECK_POINTS, where the
- * answer is known: from the septic guess (`cusp` 0), or from the √σ guess of a cusp at the
- * start (1) or end (2). MAX_NEWTON_STEPS + 1 means "more than allowed".
+ * Newton steps (0 … MAX_NEWTON_STEPS) a query on this cell needs to bring t within `accuracy`,
+ * found by running them at CHECK_POINTS, where the answer is known: from the septic guess
+ * (`cusp` 0), or from the √σ guess of a cusp at the start (1) or end (2). −1 means "more than
+ * allowed".
  */
 function newtonStepsNeeded(
-  guess: Float64Array,
-  coefficients: Float64Array,
+  guess: readonly number[],
+  coefficients: readonly number[],
   radius: number,
   length: number,
   cusp: number,
+  accuracy: number,
 ): number {
   let needed = 0;
   for (let p = 0; p < CHECK_POINTS.length; p++) {
@@ -239,16 +367,14 @@ function newtonStepsNeeded(
     const sigma = Math.min(1, Math.max(0, (radius * target) / length));
     let t = cusp === 0 ? horner(guess, 0, 7, sigma) : cuspGuess(guess, 0, sigma, cusp === 1);
     let steps = 0;
-    while (!(Math.abs(t - exact) <= NEWTON_TARGET)) {
-      if (steps > MAX_NEWTON_STEPS) return MAX_NEWTON_STEPS + 1;
-      let slope = 0;
-      for (let k = DEGREE; k >= 1; k--) slope = slope * t + k * (coefficients[k] as number);
-      t -= (horner(coefficients, 0, DEGREE, t) - target) / slope;
+    while (!(Math.abs(t - exact) <= accuracy)) {
+      if (steps === MAX_NEWTON_STEPS) return -1;
+      t = newtonStep(coefficients, 0, t, target);
       steps++;
     }
     if (steps > needed) needed = steps;
   }
-  return Math.max(needed, 1);
+  return needed;
 }
 
 interface Node {
@@ -279,10 +405,25 @@ function nodeAt(curve: Curve, u: number, fromLeft: boolean, width: number): Node
 }
 
 /** Horner evaluation of c[o] + c[o+1] t + … + c[o+degree] t^degree. */
-function horner(c: Float64Array, o: number, degree: number, t: number): number {
+function horner(c: readonly number[], o: number, degree: number, t: number): number {
   let value = c[o + degree] as number;
   for (let k = degree - 1; k >= 0; k--) value = value * t + (c[o + k] as number);
   return value;
+}
+
+/**
+ * One Newton step on S(t) = target for the degree-DEGREE polynomial S at c[o …]: S and S′ by
+ * one Horner pass (two independent chains, so no slower than S alone). A step with S′ ≤ 0 (only
+ * possible at a cusp, where S′ = 0) returns t unchanged.
+ */
+function newtonStep(c: readonly number[], o: number, t: number, target: number): number {
+  let value = c[o + DEGREE] as number;
+  let slope = 0;
+  for (let k = DEGREE - 1; k >= 0; k--) {
+    slope = slope * t + value;
+    value = value * t + (c[o + k] as number);
+  }
+  return slope > 0 ? t - (value - target) / slope : t;
 }
 
 /**
@@ -297,7 +438,7 @@ const HERMITE_INVERSE = [3, 4].map((n) => {
       return factor;
     }),
   );
-  return Float64Array.from(invert(rows).flat());
+  return invert(rows).flat();
 });
 
 /**
@@ -306,14 +447,14 @@ const HERMITE_INVERSE = [3, 4].map((n) => {
  * of END-style arrays, into out[0 … 2n−1] (monomial coefficients). The Taylor polynomial at 0
  * plus σⁿ times the polynomial that fixes the remaining gaps at 1 (a precomputed n × n solve).
  */
-function hermite(n: 3 | 4, derivatives: Float64Array, out: Float64Array): void {
+function hermite(n: 3 | 4, derivatives: number[], out: number[]): void {
   // derivatives: [f(0), f′(0), …, f⁽ⁿ⁻¹⁾(0), f(1), f′(1), …, f⁽ⁿ⁻¹⁾(1)]
   let factorial = 1;
   for (let k = 0; k < n; k++) {
     if (k > 0) factorial *= k;
     out[k] = (derivatives[k] as number) / factorial;
   }
-  const inverse = HERMITE_INVERSE[n - 3] as Float64Array;
+  const inverse = HERMITE_INVERSE[n - 3] as number[];
   const gap = GAP_SCRATCH;
   for (let d = 0; d < n; d++) {
     // The d-th derivative at 1 of the Taylor part.
@@ -332,47 +473,8 @@ function hermite(n: 3 | 4, derivatives: Float64Array, out: Float64Array): void {
   }
   for (let k = 2 * n; k < out.length; k++) out[k] = 0;
 }
-const GAP_SCRATCH = new Float64Array(4);
-const HERMITE_SCRATCH = new Float64Array(8);
-
-/**
- * S and its first three derivatives (in t) at t = −1 (END_SCRATCH[0…3]) and t = 1 ([4…7]), from
- * the monomial coefficients: exact for the polynomial the queries solve.
- */
-function endDerivatives(coefficients: Float64Array): void {
-  let s0 = 0,
-    s1 = 0,
-    s2 = 0,
-    s3 = 0; // at t = −1
-  let e0 = 0,
-    e1 = 0,
-    e2 = 0,
-    e3 = 0; // at t = 1
-  for (let k = 0; k <= DEGREE; k++) {
-    const c = coefficients[k] as number;
-    const signed = k % 2 === 0 ? c : -c; // (−1)^k c
-    const first = k * c;
-    const second = (k - 1) * first;
-    const third = (k - 2) * second;
-    s0 += signed;
-    e0 += c;
-    s1 -= k * signed;
-    e1 += first;
-    s2 += k * (k - 1) * signed;
-    e2 += second;
-    s3 -= k * (k - 1) * (k - 2) * signed;
-    e3 += third;
-  }
-  const end = END_SCRATCH;
-  end[0] = s0;
-  end[1] = s1;
-  end[2] = s2;
-  end[3] = s3;
-  end[4] = e0;
-  end[5] = e1;
-  end[6] = e2;
-  end[7] = e3;
-}
+const GAP_SCRATCH = zeros(4);
+const HERMITE_SCRATCH = zeros(8);
 
 /**
  * Build the arc-length parametrization of `curve` (method, error bound and degenerate cases in
@@ -385,9 +487,9 @@ export function createArcLengthParametrization(
 ): ArcLengthParametrization {
   const tolerance = requireFinite(options.tolerance ?? PARAMETRIZATION_TOLERANCE, 'tolerance');
   if (!(tolerance > 0)) throw new RangeError(`tolerance must be positive, got ${tolerance}`);
-  const builder = new Builder(curve, ACCEPT_FACTOR * tolerance, options.maxDepth ?? 40);
+  const builder = new Builder(curve, tolerance, options.maxDepth ?? 40);
   builder.run();
-  return new CellTable(curve, tolerance, builder.used / CELL_STRIDE, {
+  return new CellTable(curve, tolerance, builder.cells, {
     points: 0,
     firstDerivatives: builder.firstDerivatives,
     secondDerivatives: builder.secondDerivatives,
@@ -406,14 +508,26 @@ class Builder {
   // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
   // [6] radius r, [7] kind, [8] Newton steps, [9…16] septic guess t(σ) (or quintic t(w)),
   // [17…28] S coefficients (degree 11), [29…39] S′ coefficients (degree 10).
-  /** Numbers of CELL_SCRATCH in use. */
-  used = 0;
+  /**
+   * The accepted cells, then (appended by CellTable) the start lengths and the index. A plain
+   * array of doubles: V8 allocates it on the JS heap, where a Float64Array of this size would
+   * need an off-heap backing store (measured: a fifth of a build).
+   */
+  readonly cells: number[] = [];
 
   constructor(
     private readonly curve: Curve,
-    private readonly threshold: number,
+    private readonly tolerance: number,
     private readonly maxDepth: number,
-  ) {}
+  ) {
+    this.threshold = ACCEPT_FACTOR * tolerance;
+  }
+
+  /** The Gauss sum Σ wᵢ f(xᵢ) of the cell `fit` last saw (its length over r). */
+  private gaussSum = 0;
+
+  /** The largest accepted estimate (see the file comment). */
+  private readonly threshold: number;
 
   run(): void {
     // First pass: every piece between breakpoints cut into INITIAL_CELLS equal cells (half as
@@ -423,7 +537,7 @@ class Builder {
     const perPiece = pieceCount <= 1 ? INITIAL_CELLS : INITIAL_CELLS / 2;
     const count = Math.max(pieceCount, 0) * perPiece;
     if (PIECE_SCRATCH.length < NODE_COUNT * count) {
-      PIECE_SCRATCH = new Float64Array(2 * NODE_COUNT * count);
+      PIECE_SCRATCH = zeros(2 * NODE_COUNT * count);
     }
     let estimate = 0;
     for (let i = 0; i < pieceCount; i++) {
@@ -456,10 +570,10 @@ class Builder {
     }
   }
 
-  private speeds(depth: number): Float64Array {
+  private speeds(depth: number): number[] {
     let buffer = SPEEDS_AT_DEPTH[depth];
     if (buffer === undefined) {
-      buffer = new Float64Array(NODE_COUNT);
+      buffer = zeros(NODE_COUNT);
       SPEEDS_AT_DEPTH[depth] = buffer;
     }
     return buffer;
@@ -472,7 +586,7 @@ class Builder {
   }
 
   /** The Gauss node speeds of [a, b] into `out`; returns the Gauss length. */
-  private sample(a: number, b: number, out: Float64Array, offset = 0): number {
+  private sample(a: number, b: number, out: number[], offset = 0): number {
     const middle = 0.5 * (a + b);
     const radius = 0.5 * (b - a);
     const weights = GAUSS.weights;
@@ -487,30 +601,65 @@ class Builder {
     return radius * sum;
   }
 
-  /** Fills the data of [a, b] (DATA_SCRATCH); returns the model's u-error estimate. */
-  private fit(a: Node, b: Node, speeds: Float64Array): number {
-    const data = DATA_SCRATCH;
+  /** Fills v (the data of [a, b] split by parity) into V_SCRATCH; returns the u-error estimate. */
+  private fit(a: Node, b: Node, speeds: number[]): number {
+    const v = V_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
     const radius = 0.5 * (b.u - a.u);
-    data[0] = a.speed;
-    data[1] = radius * (a.speed > zeroSpeed ? a.rate / a.speed : a.bend);
-    for (let i = 0; i < NODE_COUNT; i++) data[2 + i] = speeds[i] as number;
-    data[NODE_COUNT + 2] = b.speed;
-    data[NODE_COUNT + 3] = radius * (b.speed > zeroSpeed ? b.rate / b.speed : -b.bend);
-    // The largest gap·r (a length) over the estimate points, over the speed there (so in u).
-    let error = 0;
-    for (let p = 0; p < ESTIMATE_POINTS.length; p++) {
-      let gap = 0;
-      let speed = 0;
-      const o = 2 * DATA * p;
-      for (let j = 0; j < DATA; j++) {
-        const value = data[j] as number;
-        gap += (ESTIMATE_ROWS[o + j] as number) * value;
-        speed += (ESTIMATE_ROWS[o + DATA + j] as number) * value;
-      }
-      const estimate = speed > zeroSpeed ? Math.abs(gap * radius) / speed : Infinity;
-      if (!(estimate <= error)) error = estimate;
+    const startSlope = radius * (a.speed > zeroSpeed ? a.rate / a.speed : a.bend);
+    const endSlope = radius * (b.speed > zeroSpeed ? b.rate / b.speed : -b.bend);
+    v[0] = a.speed + b.speed;
+    v[1] = startSlope - endSlope;
+    v[EVEN_SIZE] = b.speed - a.speed;
+    v[EVEN_SIZE + 1] = endSlope + startSlope;
+    for (let i = 0; i < PAIRS; i++) {
+      const low = speeds[i] as number;
+      const high = speeds[NODE_COUNT - 1 - i] as number;
+      v[2 + i] = low + high;
+      v[EVEN_SIZE + 2 + i] = high - low;
     }
+    v[EVEN_SIZE - 1] = speeds[PAIRS] as number;
+    const end = END_SCRATCH;
+    end[1] = a.speed;
+    end[2] = startSlope;
+    end[5] = b.speed;
+    end[6] = endSlope;
+    // The gap·r (a length) at t = −½, 0, ½, over the model's speed there (so in u).
+    const rows = ESTIMATE_ROWS;
+    let gapEven = 0;
+    let stepEven = 0;
+    let speedZero = 0;
+    let speedEven = 0;
+    for (let j = 0; j < EVEN_SIZE; j++) {
+      const x = v[j] as number;
+      gapEven += (rows[j] as number) * x;
+      stepEven += (rows[EVEN_SIZE + j] as number) * x;
+      speedZero += (rows[2 * EVEN_SIZE + j] as number) * x;
+      speedEven += (rows[3 * EVEN_SIZE + j] as number) * x;
+    }
+    let gapOdd = 0;
+    let stepOdd = 0;
+    let speedOdd = 0;
+    for (let j = 0, o = 4 * EVEN_SIZE; j < ODD_SIZE; j++) {
+      const x = v[EVEN_SIZE + j] as number;
+      gapOdd += (rows[o + j] as number) * x;
+      stepOdd += (rows[o + ODD_SIZE + j] as number) * x;
+      speedOdd += (rows[o + 2 * ODD_SIZE + j] as number) * x;
+    }
+    const gapZero = gapEven + gapOdd;
+    const gapPlus = gapZero + stepEven + stepOdd;
+    const gapMinus = gapZero - stepEven + stepOdd;
+    const speedPlus = speedEven + speedOdd;
+    const speedMinus = speedEven - speedOdd;
+    let gauss = (GAUSS_WEIGHTS[PAIRS] as number) * (v[EVEN_SIZE - 1] as number);
+    for (let i = 0; i < PAIRS; i++) gauss += (GAUSS_WEIGHTS[i] as number) * (v[2 + i] as number);
+    this.gaussSum = gauss;
+    const r = Math.abs(radius);
+    let error = speedZero > zeroSpeed ? Math.abs(gapZero * r) / speedZero : Infinity;
+    const plus = speedPlus > zeroSpeed ? Math.abs(gapPlus * r) / speedPlus : Infinity;
+    const minus = speedMinus > zeroSpeed ? Math.abs(gapMinus * r) / speedMinus : Infinity;
+    if (!(plus <= error)) error = plus;
+    if (!(minus <= error)) error = minus;
     return error;
   }
 
@@ -523,15 +672,18 @@ class Builder {
     const guess = GUESS_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
     const radius = 0.5 * (b.u - a.u);
+    const v = V_SCRATCH;
     for (let k = 0; k <= DEGREE; k++) {
       let c = 0;
-      for (let j = 0; j < DATA; j++) {
-        c += (MODEL_FLAT[k * DATA + j] as number) * (DATA_SCRATCH[j] as number);
+      const row = k * DATA;
+      for (let j = MODEL_FROM[k] as number, to = MODEL_TO[k] as number; j < to; j++) {
+        c += (MODEL_SPLIT[row + j] as number) * (v[j] as number);
       }
       coefficients[k] = c;
     }
-    let total = 0;
-    for (let k = 0; k <= DEGREE; k++) total += coefficients[k] as number;
+    // ∫₋₁¹ S′ = S(1): the model is of degree < 2·NODE_COUNT and interpolates the node speeds, so
+    // its integral is exactly the Gauss sum, which (positive weights) rounds better than ΣSₖ.
+    const total = this.gaussSum;
     const length = radius * total;
     if (!(length > 0)) return true; // a stationary piece has no arc length to map
     const startCusp = !(a.speed > zeroSpeed);
@@ -544,37 +696,68 @@ class Builder {
         ? CUSP_AT_END
         : REGULAR;
     let steps = 0;
-    guess.fill(0);
+    const accuracy = Math.max(NEWTON_TARGET_FLOOR, (NEWTON_SHARE * this.tolerance) / radius);
     // The guesses invert F(t) = (r/length) S(t) = σ, the very polynomial the queries solve, so
     // they match its end derivatives exactly (F′ = r|P′|/length, F″ = r² d|P′|/du / length, …).
-    endDerivatives(coefficients);
+    // S′ = f and S″ = f′ at the ends are data (stored by `fit`); S‴ = f″ from END_ROWS.
     const end = END_SCRATCH;
+    let thirdEven = 0;
+    let thirdOdd = 0;
+    for (let j = 0; j < EVEN_SIZE; j++) thirdEven += (END_ROWS[j] as number) * (v[j] as number);
+    for (let j = EVEN_SIZE; j < DATA; j++) thirdOdd += (END_ROWS[j] as number) * (v[j] as number);
+    end[0] = 0;
+    end[3] = thirdEven - thirdOdd;
+    end[4] = total;
+    end[7] = thirdEven + thirdOdd;
     const scale = radius / length;
     const derivatives = HERMITE_SCRATCH;
     if (kind === CUSP_AT_START || kind === CUSP_AT_END) {
-      // t as a quintic Hermite in w = √σ (w = √(1 − σ) for a cusp at the end, mirrored: G(t̃) =
-      // 1 − F(−t̃), t = −t̃), where it is smooth: G = a₂τ² + a₃τ³ + … (τ = t̃ + 1) near the cusp
-      // gives τ = w/√a₂ − (a₃/2a₂²) w² + O(w³); at w = 1, dt/dw = 2/G′ and
-      // d²t/dw² = 2/G′ − 4G″/G′³.
+      // t as a septic Hermite in w = √σ (w = √(1 − σ) for a cusp at the end, mirrored: G(τ) =
+      // 1 − F(1 − τ), t = −t̃), where it is smooth. Near the cusp G = a₂τ² + a₃τ³ + a₄τ⁴ + …
+      // (τ = t̃ + 1, aₖ = G⁽ᵏ⁾/k!), so w = √a₂ τ √(1 + (a₃/a₂)τ + (a₄/a₂)τ² + …) and its inverse
+      // series is τ = c₁w + c₂w² + c₃w³ + … with c₁ = 1/√a₂, c₂ = −a₃/(2a₂²),
+      // c₃ = (5a₃² − 4a₂a₄)/(8a₂^⁷ᐟ²). At w = 1 (σ = w² = 1) the chain rule turns the inverse
+      // function's t_σ = 1/G′, t_σσ = −G″/G′³, t_σσσ = (3G″² − G′G‴)/G′⁵ into t_w = 2t_σ,
+      // t_ww = 2t_σ + 4t_σσ, t_www = 12t_σσ + 8t_σσσ.
       const atStart = kind === CUSP_AT_START;
       const cusp = atStart ? 0 : 4;
       const other = atStart ? 4 : 0;
       const mirror = atStart ? 1 : -1;
       const a2 = (mirror * scale * (end[cusp + 2] as number)) / 2;
       const a3 = (scale * (end[cusp + 3] as number)) / 6;
+      let fourthEven = 0;
+      let fourthOdd = 0;
+      for (let j = 0; j < EVEN_SIZE; j++) {
+        fourthEven += (END_ROWS[DATA + j] as number) * (v[j] as number);
+      }
+      for (let j = EVEN_SIZE; j < DATA; j++) {
+        fourthOdd += (END_ROWS[DATA + j] as number) * (v[j] as number);
+      }
+      // S⁗ = f‴ at the cusp end: −1 flips the even half's sign.
+      const fourth = atStart ? fourthOdd - fourthEven : fourthEven + fourthOdd;
+      const a4 = (mirror * scale * fourth) / 24;
       const g1 = scale * (end[other + 1] as number);
       const g2 = mirror * scale * (end[other + 2] as number);
+      const g3 = scale * (end[other + 3] as number);
       if (a2 > 0 && g1 > 0) {
+        const root = Math.sqrt(a2);
+        const g1Cubed = g1 * g1 * g1;
+        const tSigma = 1 / g1;
+        const tSigma2 = -g2 / g1Cubed;
+        const tSigma3 = (3 * g2 * g2 - g1 * g3) / (g1Cubed * g1 * g1);
         derivatives[0] = -1;
-        derivatives[1] = 1 / Math.sqrt(a2);
+        derivatives[1] = 1 / root;
         derivatives[2] = -a3 / (a2 * a2);
-        derivatives[3] = 1;
-        derivatives[4] = 2 / g1;
-        derivatives[5] = 2 / g1 - (4 * g2) / (g1 * g1 * g1);
-        hermite(3, derivatives, guess);
+        derivatives[3] = (3 * (5 * a3 * a3 - 4 * a2 * a4)) / (4 * a2 * a2 * a2 * root);
+        derivatives[4] = 1;
+        derivatives[5] = 2 * tSigma;
+        derivatives[6] = 2 * tSigma + 4 * tSigma2;
+        derivatives[7] = 12 * tSigma2 + 8 * tSigma3;
+        hermite(4, derivatives, guess);
         if (!atStart) for (let k = 0; k < GUESS_SIZE; k++) guess[k] = -(guess[k] as number);
-        steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2);
-        if (steps > MAX_NEWTON_STEPS) steps = 0;
+        steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2, accuracy);
+      } else {
+        steps = -1;
       }
     }
     if (kind === REGULAR) {
@@ -593,23 +776,17 @@ class Builder {
       hermite(4, derivatives, guess);
       // The Newton steps per query; a cell needing more than MAX_NEWTON_STEPS is solved by the
       // bracketed loop instead.
-      steps = newtonStepsNeeded(guess, coefficients, radius, length, 0);
-      if (steps > MAX_NEWTON_STEPS) kind = ITERATE;
+      steps = newtonStepsNeeded(guess, coefficients, radius, length, 0, accuracy);
+      if (steps < 0) kind = ITERATE;
     }
     if (
       !force &&
-      (kind === ITERATE || ((kind === CUSP_AT_START || kind === CUSP_AT_END) && steps === 0))
+      (kind === ITERATE || ((kind === CUSP_AT_START || kind === CUSP_AT_END) && steps < 0))
     ) {
       return false;
     }
-    if (CELL_SCRATCH.length < this.used + CELL_STRIDE) {
-      const larger = new Float64Array(2 * CELL_SCRATCH.length);
-      larger.set(CELL_SCRATCH);
-      CELL_SCRATCH = larger;
-    }
-    const cells = CELL_SCRATCH;
-    const o = this.used;
-    this.used += CELL_STRIDE;
+    const cells = this.cells;
+    const o = cells.length;
     cells[o] = a.u;
     cells[o + 1] = b.u;
     cells[o + 2] = 0;
@@ -621,8 +798,6 @@ class Builder {
     cells[o + 8] = steps;
     for (let k = 0; k < GUESS_SIZE; k++) cells[o + GUESS_OFFSET + k] = guess[k] as number;
     for (let k = 0; k <= DEGREE; k++) cells[o + S_OFFSET + k] = coefficients[k] as number;
-    for (let k = 1; k <= DEGREE; k++)
-      cells[o + SLOPE_OFFSET + k - 1] = k * (coefficients[k] as number);
     return true;
   }
 
@@ -647,6 +822,18 @@ class Builder {
         this.refine(c, b, depth + 1, true);
         return;
       }
+    }
+    // Speed falling steeply to one end: cut a third off that end (graded towards it, like a
+    // geometric mesh), where equal parts would also refine the smooth side.
+    const slowStart = a.speed * LEAN_RATIO < b.speed;
+    if (slowStart || b.speed * LEAN_RATIO < a.speed) {
+      const split = slowStart ? a.u + LEAN_SPLIT * (b.u - a.u) : b.u - LEAN_SPLIT * (b.u - a.u);
+      const c = this.node(split, false, 0);
+      this.sample(a.u, c.u, this.speeds(depth + 1));
+      this.refine(a, c, depth + 1, searched);
+      this.sample(c.u, b.u, this.speeds(depth + 1));
+      this.refine(c, b, depth + 1, searched);
+      return;
     }
     // The estimate shrinks like h^ESTIMATE_ORDER: split into as many parts as that predicts.
     const predicted = Math.ceil(1.25 * Math.pow(error / this.threshold, 1 / ESTIMATE_ORDER));
@@ -701,51 +888,50 @@ const BUCKETS_PER_CELL = 4;
 
 /**
  * The built table and its queries (see the file comment). Immutable once constructed. One
- * Float64Array holds it all (a single allocation per build): the cells (CELL_STRIDE numbers
- * each, layout in Builder), then the cell start lengths s₀ … s_count (s_count = L), then the
- * uniform index (the cell of s = k·L/B for k = 0 … B).
+ * array of doubles holds it all: the cells (CELL_STRIDE numbers each, layout in Builder), then
+ * the cell start lengths s₀ … s_count (s_count = L), then the uniform index (the cell of
+ * s = k·L/B for k = 0 … B).
  */
 class CellTable implements ArcLengthParametrization {
   readonly length: ArcLength;
+  readonly cells: number;
   readonly cuspCells: number;
-  private readonly table: Float64Array;
+  private readonly table: readonly number[];
   /** Where the start lengths begin in `table`. */
   private readonly starts: number;
   /** Where the index begins in `table`. */
   private readonly index: number;
   private readonly bucketScale: number;
 
-  /** Copies the first `cells` cells of the build scratch into the table. */
+  /** Takes the build's cells (`table`) and appends the start lengths and the index to them. */
   constructor(
     readonly curve: Curve,
     readonly tolerance: number,
-    readonly cells: number,
+    table: number[],
     readonly evaluations: Evaluations,
   ) {
-    const count = cells;
+    const count = table.length / CELL_STRIDE;
     // Uniform index over [0, L]: bucket k holds the cell containing s = k·L/B, so a query walks
     // at most a step or two forward from it. B = 4 × cells keeps the walk short for any spacing.
     const buckets = Math.max(1, BUCKETS_PER_CELL * count);
     const starts = count * CELL_STRIDE;
     const index = starts + count + 1;
-    const table = new Float64Array(index + buckets + 1);
-    const scratch = CELL_SCRATCH;
-    for (let k = 0; k < starts; k++) table[k] = scratch[k] as number;
     let cuspCells = 0;
     let total = 0;
     for (let i = 0; i < count; i++) {
       const o = i * CELL_STRIDE;
       table[o + 2] = total;
-      table[starts + i] = total;
+      table.push(total);
       total += table[o + 3] as number;
       if (table[o + 7] !== REGULAR && table[o + 7] !== ITERATE) cuspCells++;
     }
-    table[starts + count] = total;
+    table.push(total);
     for (let k = 0, i = 0; k <= buckets; k++) {
       const s = (k * total) / buckets;
       while (i < count - 1 && s >= (table[starts + i + 1] as number)) i++;
-      table[index + k] = i;
+      table.push(i);
     }
+    this.cells = count;
     this.length = total as ArcLength;
     this.cuspCells = cuspCells;
     this.table = table;
@@ -805,18 +991,14 @@ class CellTable implements ArcLengthParametrization {
     if (kind === REGULAR) {
       t = horner(table, o + GUESS_OFFSET, 7, sigma);
       for (let step = table[o + 8] as number; step > 0; step--) {
-        t -=
-          (horner(table, o + S_OFFSET, DEGREE, t) - target) /
-          horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
+        t = newtonStep(table, o + S_OFFSET, t, target);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
-    } else if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && table[o + 8]! > 0) {
+    } else if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && table[o + 8]! >= 0) {
       // Fixed Newton steps from the √σ guess, counted at build time like a regular cell's.
       t = cuspGuess(table, o + GUESS_OFFSET, sigma, kind === CUSP_AT_START);
       for (let step = table[o + 8] as number; step > 0; step--) {
-        const slope = horner(table, o + SLOPE_OFFSET, DEGREE - 1, t);
-        if (!(slope > 0)) break;
-        t -= (horner(table, o + S_OFFSET, DEGREE, t) - target) / slope;
+        t = newtonStep(table, o + S_OFFSET, t, target);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else {
@@ -834,7 +1016,7 @@ class CellTable implements ArcLengthParametrization {
  * §9.4). Converges to PARAMETER_TOLERANCE in t, or until S is met to rounding.
  */
 function solveNearCusp(
-  cells: Float64Array,
+  cells: readonly number[],
   o: number,
   kind: number,
   sigma: number,
@@ -855,7 +1037,8 @@ function solveNearCusp(
     if (Math.abs(f) <= 4 * Number.EPSILON * Math.abs(target)) return t;
     if (f < 0) lo = t;
     else hi = t;
-    const slope = horner(cells, o + SLOPE_OFFSET, DEGREE - 1, t);
+    let slope = 0;
+    for (let k = DEGREE; k >= 1; k--) slope = slope * t + k * (cells[o + S_OFFSET + k] as number);
     let next = t - f / slope;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const step = Math.abs(next - t);
