@@ -87,12 +87,12 @@ const NODES = GAUSS.nodes;
 const GAUSS_WEIGHTS: readonly number[] = Array.from(GAUSS.weights);
 const DATA = NODE_COUNT + 4; // node values + value and slope at each end
 const DEGREE = DATA; // S has degree DATA (the speed model one less)
-/** Where the first guess t(σ) (or t(w) near a cusp) starts in a cell, after its header. */
-const GUESS_OFFSET = 9;
-/** Coefficients of the first guess: the septic Hermite (the quintic in w uses 6 of them). */
+/** Where S starts in a cell, after its header. */
+const S_OFFSET = 9;
+/** Where the first guess t(σ) (or t(w) near a cusp) starts in a cell, after S. */
+const GUESS_OFFSET = S_OFFSET + DEGREE + 1;
+/** Coefficients of the first guess: a septic Hermite. */
 const GUESS_SIZE = 8;
-/** Where S starts in a cell, after the header and the guess. */
-const S_OFFSET = GUESS_OFFSET + GUESS_SIZE;
 
 /** Inverse of a small dense matrix by Gauss–Jordan elimination with partial pivoting. */
 function invert(matrix: readonly (readonly number[])[]): number[][] {
@@ -152,9 +152,9 @@ const MODEL = integralMatrix([
 // f(−xᵢ) … as f(xᵢ) − f(−xᵢ)… for xᵢ > 0 in the same pair order]. An even speed model integrates
 // to the odd powers of S and an odd one to the even powers, so each coefficient of S but the
 // constant needs one half of v: about half the multiplications of the dense product.
-const EVEN_SIZE = 6;
-const ODD_SIZE = 5;
-const PAIRS = 3;
+const PAIRS = (NODE_COUNT - 1) / 2;
+const EVEN_SIZE = PAIRS + 3;
+const ODD_SIZE = PAIRS + 2;
 
 /** A row over the data as a row over v = [E, O] (so row · data = row′ · v). */
 function splitRow(row: readonly number[]): number[] {
@@ -304,6 +304,12 @@ const MAX_BUILD_EVALUATIONS = 20_000;
 const MAX_PARTS = 4;
 /** Order in h of the estimate (the values-only model's error), used to predict the split. */
 const ESTIMATE_ORDER = NODE_COUNT + 2;
+/**
+ * A failing cell is split into n parts when its estimate over the threshold is at most
+ * PART_LIMITS[n − 2] (n = 2, 3; beyond: MAX_PARTS): parts of width h/n bring it down by
+ * n^ESTIMATE_ORDER, with a 1.25 margin on n.
+ */
+const PART_LIMITS = [2, 3].map((n) => (n / 1.25) ** ESTIMATE_ORDER);
 
 // Build scratch, shared: a build runs to completion without re-entering itself. Plain arrays of
 // doubles throughout, so the polynomial helpers see one element kind (typed arrays and arrays
@@ -316,12 +322,10 @@ let PIECE_SCRATCH = zeros(16 * NODE_COUNT);
 const SPEEDS_AT_DEPTH: number[][] = [];
 /** The data of the cell being fitted, split by parity (see EVEN_SIZE). */
 const V_SCRATCH = zeros(DATA);
-const COEFFICIENT_SCRATCH = zeros(DEGREE + 1);
-const GUESS_SCRATCH = zeros(GUESS_SIZE);
 /** S and its first three derivatives (in t) at t = −1, then at t = 1. */
 const END_SCRATCH = zeros(8);
 
-const CELL_STRIDE = S_OFFSET + DEGREE + 1; // header, guess, S: layout in Builder
+const CELL_STRIDE = GUESS_OFFSET + GUESS_SIZE; // header, S, guess: layout in Builder
 
 // Cell kinds.
 const REGULAR = 0;
@@ -339,6 +343,11 @@ const cuspGuess = (guess: readonly number[], o: number, sigma: number, atStart: 
 /** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
 const CHECK_POINTS = [-0.5, 0, 0.5];
 /**
+ * Below this |t| error Newton is taken to be in its quadratic regime (e ← K e², K = |S″/2S′| of
+ * order 1 on a resolved cell): the build predicts further steps instead of running them.
+ */
+const QUADRATIC_REGIME = 1e-3;
+/**
  * Share of the tolerance the fixed Newton steps may leave in u (the rest is the speed model's):
  * they must bring t within NEWTON_SHARE · tolerance / r of the root of the cell's polynomial.
  */
@@ -353,23 +362,34 @@ const NEWTON_TARGET_FLOOR = 1e-13;
  * allowed".
  */
 function newtonStepsNeeded(
-  guess: readonly number[],
-  coefficients: readonly number[],
+  cell: readonly number[],
+  o: number,
   radius: number,
   length: number,
   cusp: number,
   accuracy: number,
 ): number {
   let needed = 0;
+  const guess = o + GUESS_OFFSET;
   for (let p = 0; p < CHECK_POINTS.length; p++) {
     const exact = CHECK_POINTS[p] as number;
-    const target = horner(coefficients, 0, DEGREE, exact);
+    const target = horner(cell, o + S_OFFSET, DEGREE, exact);
     const sigma = Math.min(1, Math.max(0, (radius * target) / length));
-    let t = cusp === 0 ? horner(guess, 0, 7, sigma) : cuspGuess(guess, 0, sigma, cusp === 1);
+    let t = cusp === 0 ? horner(cell, guess, 7, sigma) : cuspGuess(cell, guess, sigma, cusp === 1);
     let steps = 0;
-    while (!(Math.abs(t - exact) <= accuracy)) {
+    let error = Math.abs(t - exact);
+    let rate = 0;
+    while (!(error <= accuracy)) {
       if (steps === MAX_NEWTON_STEPS) return -1;
-      t = newtonStep(coefficients, 0, t, target);
+      if (steps === 0 || error > QUADRATIC_REGIME) {
+        // A real step; its result gives the rate K of e ← K e² for the steps after it.
+        t = newtonStep(cell, o + S_OFFSET, t, target);
+        const next = Math.abs(t - exact);
+        rate = next / (error * error);
+        error = next;
+      } else {
+        error = 2 * rate * error * error; // predicted, with a factor 2 to spare
+      }
       steps++;
     }
     if (steps > needed) needed = steps;
@@ -427,53 +447,48 @@ function newtonStep(c: readonly number[], o: number, t: number, target: number):
 }
 
 /**
- * Inverses of the n × n matrices [dᵈ/dσᵈ σᵏ at σ = 1] (rows d = 0 … n−1, columns k = n … 2n−1),
- * n = 3 and 4: they complete a Taylor polynomial at 0 to the two-point Hermite interpolant.
+ * Inverse of the 4 × 4 matrix [dᵈ/dσᵈ σᵏ at σ = 1] (rows d = 0 … 3, columns k = 4 … 7): it
+ * completes a cubic Taylor polynomial at 0 to the two-point septic Hermite interpolant.
  */
-const HERMITE_INVERSE = [3, 4].map((n) => {
-  const rows = Array.from({ length: n }, (_, d) =>
-    Array.from({ length: n }, (_, j) => {
+const HERMITE_INVERSE: readonly number[] = invert(
+  Array.from({ length: 4 }, (_, d) =>
+    Array.from({ length: 4 }, (_, j) => {
       let factor = 1;
-      for (let i = 0; i < d; i++) factor *= n + j - i;
+      for (let i = 0; i < d; i++) factor *= 4 + j - i;
       return factor;
     }),
-  );
-  return invert(rows).flat();
-});
+  ),
+).flat();
 
 /**
- * Two-point Hermite interpolant on σ ∈ [0, 1] of degree 2n − 1 (n = 3: quintic, n = 4: septic)
- * matching the derivatives 0 … n−1 given at 0 (`start`, offset `a`) and at 1 (`end`, offset `b`)
- * of END-style arrays, into out[0 … 2n−1] (monomial coefficients). The Taylor polynomial at 0
- * plus σⁿ times the polynomial that fixes the remaining gaps at 1 (a precomputed n × n solve).
+ * Appends to `out` the monomial coefficients (σ⁰ … σ⁷) of the two-point septic Hermite
+ * interpolant on σ ∈ [0, 1] of d = [f(0), f′(0), f″(0), f‴(0), f(1), f′(1), f″(1), f‴(1)]: the
+ * cubic Taylor polynomial at 0 plus σ⁴ times the cubic that closes the gaps at 1.
  */
-function hermite(n: 3 | 4, derivatives: number[], out: number[]): void {
-  // derivatives: [f(0), f′(0), …, f⁽ⁿ⁻¹⁾(0), f(1), f′(1), …, f⁽ⁿ⁻¹⁾(1)]
-  let factorial = 1;
-  for (let k = 0; k < n; k++) {
-    if (k > 0) factorial *= k;
-    out[k] = (derivatives[k] as number) / factorial;
-  }
-  const inverse = HERMITE_INVERSE[n - 3] as number[];
-  const gap = GAP_SCRATCH;
-  for (let d = 0; d < n; d++) {
-    // The d-th derivative at 1 of the Taylor part.
-    let taylor = 0;
-    for (let k = d; k < n; k++) {
-      let factor = 1;
-      for (let i = 0; i < d; i++) factor *= k - i;
-      taylor += factor * (out[k] as number);
-    }
-    gap[d] = (derivatives[n + d] as number) - taylor;
-  }
-  for (let j = 0; j < n; j++) {
-    let c = 0;
-    for (let d = 0; d < n; d++) c += (inverse[j * n + d] as number) * (gap[d] as number);
-    out[n + j] = c;
-  }
-  for (let k = 2 * n; k < out.length; k++) out[k] = 0;
+function appendSepticHermite(d: readonly number[], out: number[]): void {
+  const c0 = d[0] as number;
+  const c1 = d[1] as number;
+  const c2 = 0.5 * (d[2] as number);
+  const c3 = (d[3] as number) / 6;
+  const g0 = (d[4] as number) - (c0 + c1 + c2 + c3);
+  const g1 = (d[5] as number) - (c1 + 2 * c2 + 3 * c3);
+  const g2 = (d[6] as number) - (2 * c2 + 6 * c3);
+  const g3 = (d[7] as number) - 6 * c3;
+  const m = HERMITE_INVERSE;
+  out.push(
+    c0,
+    c1,
+    c2,
+    c3,
+    (m[0] as number) * g0 + (m[1] as number) * g1 + (m[2] as number) * g2 + (m[3] as number) * g3,
+    (m[4] as number) * g0 + (m[5] as number) * g1 + (m[6] as number) * g2 + (m[7] as number) * g3,
+    (m[8] as number) * g0 + (m[9] as number) * g1 + (m[10] as number) * g2 + (m[11] as number) * g3,
+    (m[12] as number) * g0 +
+      (m[13] as number) * g1 +
+      (m[14] as number) * g2 +
+      (m[15] as number) * g3,
+  );
 }
-const GAP_SCRATCH = zeros(4);
 const HERMITE_SCRATCH = zeros(8);
 
 /**
@@ -506,8 +521,8 @@ class Builder {
   zeroSpeed = 0;
   // Accepted cells in order of u. Layout per cell (CELL_STRIDE numbers):
   // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
-  // [6] radius r, [7] kind, [8] Newton steps, [9…16] septic guess t(σ) (or quintic t(w)),
-  // [17…28] S coefficients (degree 11), [29…39] S′ coefficients (degree 10).
+  // [6] radius r, [7] kind, [8] Newton steps, [9…20] S coefficients (degree 11), [21…28] the
+  // septic guess t(σ) (or t(w) next to a cusp).
   /**
    * The accepted cells, then (appended by CellTable) the start lengths and the index. A plain
    * array of doubles: V8 allocates it on the JS heap, where a Float64Array of this size would
@@ -531,7 +546,9 @@ class Builder {
 
   run(): void {
     // First pass: every piece between breakpoints cut into INITIAL_CELLS equal cells (half as
-    // many for piecewise curves), all sampled first: their Gauss lengths set the speed scale.
+    // many for piecewise curves), their boundary nodes taken and the cells sampled: the Gauss
+    // lengths set the speed scale. A cell whose end nodes point to a cusp inside is not sampled
+    // whole (it is cut at the cusp first; its trapezoid length stands in for the scale).
     const breakpoints = this.curve.breakpoints;
     const pieceCount = breakpoints.length - 1;
     const perPiece = pieceCount <= 1 ? INITIAL_CELLS : INITIAL_CELLS / 2;
@@ -539,35 +556,62 @@ class Builder {
     if (PIECE_SCRATCH.length < NODE_COUNT * count) {
       PIECE_SCRATCH = zeros(2 * NODE_COUNT * count);
     }
+    const nodes: Node[] = [];
     let estimate = 0;
     for (let i = 0; i < pieceCount; i++) {
       const a = breakpoints[i] as number;
       const b = breakpoints[i + 1] as number;
       if (!(b > a)) continue;
-      for (let k = 0; k < perPiece; k++) {
-        const x = a + ((b - a) * k) / perPiece;
-        const y = k + 1 === perPiece ? b : a + ((b - a) * (k + 1)) / perPiece;
-        estimate += this.sample(x, y, PIECE_SCRATCH, NODE_COUNT * (i * perPiece + k));
-      }
-    }
-    this.zeroSpeed = RELATIVE_SPEED_ZERO * estimate;
-    for (let i = 0; i < pieceCount; i++) {
-      const a = breakpoints[i] as number;
-      const b = breakpoints[i + 1] as number;
-      if (!(b > a)) continue;
       let start = this.node(a, false, 0);
+      nodes.push(start);
       for (let k = 0; k < perPiece; k++) {
         const end =
           k + 1 === perPiece
             ? this.node(b, true, (b - a) / perPiece)
             : this.node(a + ((b - a) * (k + 1)) / perPiece, false, 0);
-        const speeds = this.speeds(0);
-        const from = NODE_COUNT * (i * perPiece + k);
-        for (let j = 0; j < NODE_COUNT; j++) speeds[j] = PIECE_SCRATCH[from + j] as number;
-        this.refine(start, end, 0, false);
+        nodes.push(end);
+        estimate += cuspPlausible(start, end)
+          ? 0.5 * (end.u - start.u) * (start.speed + end.speed)
+          : this.sample(start.u, end.u, PIECE_SCRATCH, NODE_COUNT * (i * perPiece + k));
         start = end;
       }
     }
+    this.zeroSpeed = RELATIVE_SPEED_ZERO * estimate;
+    let n = 0;
+    for (let i = 0; i < pieceCount; i++) {
+      const a = breakpoints[i] as number;
+      const b = breakpoints[i + 1] as number;
+      if (!(b > a)) continue;
+      for (let k = 0; k < perPiece; k++) {
+        const start = nodes[n] as Node;
+        const end = nodes[n + 1] as Node;
+        n++;
+        const speeds = this.speeds(0);
+        if (cuspPlausible(start, end)) {
+          const cusp = this.locateSpeedMinimum(start, end);
+          if (cusp !== null) {
+            this.splitAt(start, end, cusp, 0);
+          } else {
+            this.sample(start.u, end.u, speeds);
+            this.refine(start, end, 0, true);
+          }
+          continue;
+        }
+        const from = NODE_COUNT * (i * perPiece + k);
+        for (let j = 0; j < NODE_COUNT; j++) speeds[j] = PIECE_SCRATCH[from + j] as number;
+        this.refine(start, end, 0, false);
+      }
+      n++;
+    }
+  }
+
+  /** Cut [a, b] at the cusp u = c and refine both sides (at `depth` + 1). */
+  private splitAt(a: Node, b: Node, c: number, depth: number): void {
+    const middle = this.node(c, false, 0);
+    this.sample(a.u, middle.u, this.speeds(depth + 1));
+    this.refine(a, middle, depth + 1, true);
+    this.sample(middle.u, b.u, this.speeds(depth + 1));
+    this.refine(middle, b, depth + 1, true);
   }
 
   private speeds(depth: number): number[] {
@@ -668,24 +712,27 @@ class Builder {
    * Newton steps: then false, and the caller splits it (smaller cells have better guesses).
    */
   private accept(a: Node, b: Node, force: boolean): boolean {
-    const coefficients = COEFFICIENT_SCRATCH;
-    const guess = GUESS_SCRATCH;
     const zeroSpeed = this.zeroSpeed;
     const radius = 0.5 * (b.u - a.u);
     const v = V_SCRATCH;
+    // ∫₋₁¹ S′ = S(1): the model is of degree < 2·NODE_COUNT and interpolates the node speeds, so
+    // its integral is exactly the Gauss sum, which (positive weights) rounds better than ΣSₖ.
+    const total = this.gaussSum;
+    const length = radius * total;
+    if (!(length > 0)) return true; // a stationary piece has no arc length to map
+    // The cell is written in place (header, S, guess; kind and steps filled in below) and cut
+    // off again if it is refused.
+    const cells = this.cells;
+    const o = cells.length;
+    cells.push(a.u, b.u, 0, length, 1 / length, 0.5 * (a.u + b.u), radius, 0, 0);
     for (let k = 0; k <= DEGREE; k++) {
       let c = 0;
       const row = k * DATA;
       for (let j = MODEL_FROM[k] as number, to = MODEL_TO[k] as number; j < to; j++) {
         c += (MODEL_SPLIT[row + j] as number) * (v[j] as number);
       }
-      coefficients[k] = c;
+      cells.push(c);
     }
-    // ∫₋₁¹ S′ = S(1): the model is of degree < 2·NODE_COUNT and interpolates the node speeds, so
-    // its integral is exactly the Gauss sum, which (positive weights) rounds better than ΣSₖ.
-    const total = this.gaussSum;
-    const length = radius * total;
-    if (!(length > 0)) return true; // a stationary piece has no arc length to map
     const startCusp = !(a.speed > zeroSpeed);
     const endCusp = !(b.speed > zeroSpeed);
     let kind = startCusp
@@ -753,10 +800,13 @@ class Builder {
         derivatives[5] = 2 * tSigma;
         derivatives[6] = 2 * tSigma + 4 * tSigma2;
         derivatives[7] = 12 * tSigma2 + 8 * tSigma3;
-        hermite(4, derivatives, guess);
-        if (!atStart) for (let k = 0; k < GUESS_SIZE; k++) guess[k] = -(guess[k] as number);
-        steps = newtonStepsNeeded(guess, coefficients, radius, length, atStart ? 1 : 2, accuracy);
+        appendSepticHermite(derivatives, cells);
+        if (!atStart) {
+          for (let k = o + GUESS_OFFSET; k < o + CELL_STRIDE; k++) cells[k] = -(cells[k] as number);
+        }
+        steps = newtonStepsNeeded(cells, o, radius, length, atStart ? 1 : 2, accuracy);
       } else {
+        for (let k = 0; k < GUESS_SIZE; k++) cells.push(0);
         steps = -1;
       }
     }
@@ -773,31 +823,23 @@ class Builder {
         derivatives[4 * e + 2] = -f2 / f1Cubed;
         derivatives[4 * e + 3] = (3 * f2 * f2 - f1 * f3) / (f1Cubed * f1 * f1);
       }
-      hermite(4, derivatives, guess);
+      appendSepticHermite(derivatives, cells);
       // The Newton steps per query; a cell needing more than MAX_NEWTON_STEPS is solved by the
       // bracketed loop instead.
-      steps = newtonStepsNeeded(guess, coefficients, radius, length, 0, accuracy);
+      steps = newtonStepsNeeded(cells, o, radius, length, 0, accuracy);
       if (steps < 0) kind = ITERATE;
+    } else if (kind === CUSP_AT_BOTH) {
+      for (let k = 0; k < GUESS_SIZE; k++) cells.push(0);
     }
     if (
       !force &&
       (kind === ITERATE || ((kind === CUSP_AT_START || kind === CUSP_AT_END) && steps < 0))
     ) {
+      cells.length = o;
       return false;
     }
-    const cells = this.cells;
-    const o = cells.length;
-    cells[o] = a.u;
-    cells[o + 1] = b.u;
-    cells[o + 2] = 0;
-    cells[o + 3] = length;
-    cells[o + 4] = 1 / length;
-    cells[o + 5] = 0.5 * (a.u + b.u);
-    cells[o + 6] = radius;
     cells[o + 7] = kind;
     cells[o + 8] = steps;
-    for (let k = 0; k < GUESS_SIZE; k++) cells[o + GUESS_OFFSET + k] = guess[k] as number;
-    for (let k = 0; k <= DEGREE; k++) cells[o + S_OFFSET + k] = coefficients[k] as number;
     return true;
   }
 
@@ -812,14 +854,10 @@ class Builder {
       const force = depth >= this.maxDepth || this.firstDerivatives >= MAX_BUILD_EVALUATIONS;
       if (this.accept(a, b, force)) return;
     }
-    if (!searched && a.rate < 0 && b.rate > 0) {
+    if (!searched && cuspPlausible(a, b)) {
       const cusp = this.locateSpeedMinimum(a, b);
       if (cusp !== null) {
-        const c = this.node(cusp, false, 0);
-        this.sample(a.u, c.u, this.speeds(depth + 1));
-        this.refine(a, c, depth + 1, true);
-        this.sample(c.u, b.u, this.speeds(depth + 1));
-        this.refine(c, b, depth + 1, true);
+        this.splitAt(a, b, cusp, depth);
         return;
       }
     }
@@ -836,8 +874,15 @@ class Builder {
       return;
     }
     // The estimate shrinks like h^ESTIMATE_ORDER: split into as many parts as that predicts.
-    const predicted = Math.ceil(1.25 * Math.pow(error / this.threshold, 1 / ESTIMATE_ORDER));
-    const parts = Number.isFinite(predicted) ? Math.min(MAX_PARTS, Math.max(2, predicted)) : 2;
+    const excess = error / this.threshold;
+    const parts =
+      excess <= (PART_LIMITS[0] as number)
+        ? 2
+        : excess <= (PART_LIMITS[1] as number)
+          ? 3
+          : excess < Infinity
+            ? MAX_PARTS
+            : 2;
     let start = a;
     for (let k = 1; k <= parts; k++) {
       const end = k === parts ? b : this.node(a.u + ((b.u - a.u) * k) / parts, false, 0);
@@ -848,16 +893,11 @@ class Builder {
   }
 
   /**
-   * Where |P′| reaches ~0 inside (a, b), or null. The speed's tangent lines at both ends meet
-   * at a lower bound of a convex speed profile; only when that bound is near 0 is a cusp
-   * plausible and worth the Gauss–Newton search.
+   * Where |P′| reaches ~0 inside (a, b), or null; called where `cuspPlausible`. Starts where
+   * the speed's tangent lines meet.
    */
   private locateSpeedMinimum(a: Node, b: Node): number | null {
-    const slopeA = a.rate / a.speed;
-    const slopeB = b.rate / b.speed;
-    const meet = (b.speed - a.speed + slopeA * a.u - slopeB * b.u) / (slopeA - slopeB);
-    const bound = a.speed + slopeA * (meet - a.u);
-    if (!(bound < 0.1 * Math.max(a.speed, b.speed))) return null;
+    const meet = tangentsMeet(a, b);
     let lo = a.u;
     let hi = b.u;
     let u = meet > lo && meet < hi ? meet : 0.5 * (lo + hi);
@@ -881,6 +921,24 @@ class Builder {
     // A minimum at (almost) an end needs no split: the end already is a cell boundary.
     return u - a.u > 1e-9 * width && b.u - u > 1e-9 * width ? u : null;
   }
+}
+
+/** Where the tangent lines of the speed at a and b meet (in u). */
+function tangentsMeet(a: Node, b: Node): number {
+  const slopeA = a.rate / a.speed;
+  const slopeB = b.rate / b.speed;
+  return (b.speed - a.speed + slopeA * a.u - slopeB * b.u) / (slopeA - slopeB);
+}
+
+/**
+ * Whether |P′| may reach ~0 inside (a, b): the speed falls at a and rises at b, and its tangent
+ * lines there meet (a lower bound of a convex speed profile) near 0. Only then is the search for
+ * a cusp worth its evaluations.
+ */
+function cuspPlausible(a: Node, b: Node): boolean {
+  if (!(a.rate < 0 && b.rate > 0)) return false;
+  const bound = a.speed + (a.rate / a.speed) * (tangentsMeet(a, b) - a.u);
+  return bound < 0.1 * Math.max(a.speed, b.speed);
 }
 
 /** Buckets of the uniform index over [0, L] per cell. */
@@ -1010,7 +1068,7 @@ class CellTable implements ArcLengthParametrization {
 
 /**
  * t ∈ [−1, 1] with S(t) = target on a cell touching a cusp. Near a cusp at the start
- * s − s₀ ≈ ½|P″|(u − a)², so t is smooth in w = √σ: the first guess is the quintic Hermite in w
+ * s − s₀ ≈ ½|P″|(u − a)², so t is smooth in w = √σ: the first guess is the septic Hermite in w
  * stored at build time (mirrored for a cusp at the end); then Newton on the polynomial S, kept
  * in the bracket and bisecting when a step leaves it (Press et al., Numerical Recipes, 3rd ed.,
  * §9.4). Converges to PARAMETER_TOLERANCE in t, or until S is met to rounding.
