@@ -175,6 +175,8 @@ interface Method {
     parameterAt(s: number): number;
     pointAt(s: number): Vec3;
   };
+  /** The build alone, as timed (returns the length, so the work cannot be dropped). */
+  buildOnly(curve: Curve): number;
   /** Fewer timed queries for slow methods. */
   readonly queryCount: number;
 }
@@ -182,6 +184,7 @@ interface Method {
 const parametrizationMethod: Method = {
   name: 'Motion Lab parametrization',
   queryCount: 100_000,
+  buildOnly: (curve) => createArcLengthParametrization(curve).length,
   build(curve) {
     const p = createArcLengthParametrization(curve);
     return {
@@ -202,6 +205,10 @@ function tableMethod(
   return {
     name,
     queryCount: 50_000,
+    buildOnly: (curve) => {
+      const lengths = make(curve).lengths;
+      return lengths[lengths.length - 1] as number;
+    },
     build(curve) {
       const table = make(curve);
       return {
@@ -235,6 +242,7 @@ const adaptiveForwardDifferences: Method = (() => {
 const gaussNewtonMethod: Method = {
   name: 'adaptive Gauss + safeguarded Newton per query',
   queryCount: 1_000,
+  buildOnly: (curve) => adaptiveGaussArcLength(curve, 0 as Parameter, 1 as Parameter).value,
   build(curve) {
     const length = adaptiveGaussArcLength(curve, 0 as Parameter, 1 as Parameter);
     const parameterAt = (s: number): number => {
@@ -258,8 +266,35 @@ const METHODS: readonly Method[] = [
   gaussNewtonMethod,
 ];
 
+/**
+ * Every build and query on every curve, untimed, before anything is measured: the JIT then
+ * has seen all the curve types (so no curve is timed on code that a later one deoptimizes) and
+ * every side is measured at its steady state, three.js's included.
+ */
+function warmUp(): void {
+  const target = new Vector3();
+  const fractions = randomFractions(2_000, 99);
+  for (let round = 0; round < 3; round++) {
+    for (const { curve, three } of BENCHMARK_CURVES) {
+      for (const method of METHODS) {
+        const builds = method === gaussNewtonMethod ? 20 : 300;
+        for (let k = 0; k < builds; k++) sink.value += method.buildOnly(curve);
+        const built = method.build(curve);
+        const queries = Math.min(method.queryCount, fractions.length);
+        for (let k = 0; k < queries; k++) {
+          sink.value += built.pointAt((fractions[k] as number) * built.length)[0];
+        }
+      }
+      for (let k = 0; k < 300; k++) three.updateArcLengths();
+      for (let k = 0; k < fractions.length; k++) {
+        sink.value += three.getPointAt(fractions[k] as number, target).x;
+      }
+    }
+  }
+}
+
 const ERROR_SAMPLES = 400;
-const TRIALS = 15;
+const TRIALS = 21;
 
 function measureCurve(entry: BenchmarkCurve): ArcLengthRow[] {
   const { curve, three } = entry;
@@ -309,7 +344,7 @@ function measureCurve(entry: BenchmarkCurve): ArcLengthRow[] {
     const build = compare(
       (count) => {
         let sum = 0;
-        for (let k = 0; k < count; k++) sum += method.build(curve).length;
+        for (let k = 0; k < count; k++) sum += method.buildOnly(curve);
         sink.value += sum;
       },
       threeBuild,
@@ -403,6 +438,7 @@ function printTable(rows: readonly ArcLengthRow[]): void {
 export const arcLengthSuite: BenchmarkSuite = {
   name: 'arc length: Motion Lab vs three.js',
   run() {
+    warmUp();
     const rows = BENCHMARK_CURVES.flatMap(measureCurve);
     printTable(rows);
     const ours = rows.filter((r) => r.method === parametrizationMethod.name);
