@@ -338,7 +338,7 @@ const MAX_NEWTON_STEPS = 4;
 
 /** t from the septic Hermite in w of a cell with a cusp at its start (or, mirrored, its end). */
 const cuspGuess = (guess: readonly number[], o: number, sigma: number, atStart: boolean): number =>
-  horner(guess, o, 7, Math.sqrt(atStart ? sigma : 1 - sigma));
+  evaluateGuess(guess, o, Math.sqrt(atStart ? sigma : 1 - sigma));
 
 /** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
 const CHECK_POINTS = [-0.5, 0, 0.5];
@@ -373,9 +373,10 @@ function newtonStepsNeeded(
   const guess = o + GUESS_OFFSET;
   for (let p = 0; p < CHECK_POINTS.length; p++) {
     const exact = CHECK_POINTS[p] as number;
-    const target = horner(cell, o + S_OFFSET, DEGREE, exact);
+    const target = evaluateS(cell, o + S_OFFSET, exact);
     const sigma = Math.min(1, Math.max(0, (radius * target) / length));
-    let t = cusp === 0 ? horner(cell, guess, 7, sigma) : cuspGuess(cell, guess, sigma, cusp === 1);
+    let t =
+      cusp === 0 ? evaluateGuess(cell, guess, sigma) : cuspGuess(cell, guess, sigma, cusp === 1);
     let steps = 0;
     let error = Math.abs(t - exact);
     let rate = 0;
@@ -424,27 +425,80 @@ function nodeAt(curve: Curve, u: number, fromLeft: boolean, width: number): Node
   };
 }
 
-/** Horner evaluation of c[o] + c[o+1] t + … + c[o+degree] t^degree. */
-function horner(c: readonly number[], o: number, degree: number, t: number): number {
-  let value = c[o + degree] as number;
-  for (let k = degree - 1; k >= 0; k--) value = value * t + (c[o + k] as number);
-  return value;
+/**
+ * S(t) for the degree-11 polynomial at c[o …] by Estrin's scheme (Knuth, TAOCP vol. 2, §4.6.4):
+ * pairs a + b·t combined with t², t⁴, t⁸, a dependency chain of about 8 operations where Horner's
+ * has 22 (JavaScript has no fused multiply–add). Rounding: like Horner's, a few ulps of Σ|cₖ|.
+ */
+function evaluateS(c: readonly number[], o: number, t: number): number {
+  const t2 = t * t;
+  const t4 = t2 * t2;
+  const low =
+    (c[o] as number) +
+    (c[o + 1] as number) * t +
+    t2 * ((c[o + 2] as number) + (c[o + 3] as number) * t);
+  const middle =
+    (c[o + 4] as number) +
+    (c[o + 5] as number) * t +
+    t2 * ((c[o + 6] as number) + (c[o + 7] as number) * t);
+  const high =
+    (c[o + 8] as number) +
+    (c[o + 9] as number) * t +
+    t2 * ((c[o + 10] as number) + (c[o + 11] as number) * t);
+  return low + t4 * (middle + t4 * high);
 }
 
 /**
- * One Newton step on S(t) = target for the degree-DEGREE polynomial S at c[o …]: S and S′ by
- * one Horner pass (two independent chains, so no slower than S alone). A step with S′ ≤ 0 (only
- * possible at a cusp, where S′ = 0) returns t unchanged.
+ * One Newton step on S(t) = target for the degree-11 polynomial S at c[o …]: S and S′ (whose
+ * coefficients (k + 1)·cₖ₊₁ are formed on the way, off the dependency chain) by Estrin's scheme.
+ * A step with S′ ≤ 0 (only possible at a cusp, where S′ = 0) returns t unchanged.
  */
 function newtonStep(c: readonly number[], o: number, t: number, target: number): number {
-  let value = c[o + DEGREE] as number;
-  let slope = 0;
-  for (let k = DEGREE - 1; k >= 0; k--) {
-    slope = slope * t + value;
-    value = value * t + (c[o + k] as number);
-  }
+  const t2 = t * t;
+  const t4 = t2 * t2;
+  const c1 = c[o + 1] as number;
+  const c2 = c[o + 2] as number;
+  const c3 = c[o + 3] as number;
+  const c4 = c[o + 4] as number;
+  const c5 = c[o + 5] as number;
+  const c6 = c[o + 6] as number;
+  const c7 = c[o + 7] as number;
+  const c8 = c[o + 8] as number;
+  const c9 = c[o + 9] as number;
+  const c10 = c[o + 10] as number;
+  const c11 = c[o + 11] as number;
+  const value =
+    (c[o] as number) +
+    c1 * t +
+    t2 * (c2 + c3 * t) +
+    t4 * (c4 + c5 * t + t2 * (c6 + c7 * t) + t4 * (c8 + c9 * t + t2 * (c10 + c11 * t)));
+  const slope =
+    c1 +
+    2 * c2 * t +
+    t2 * (3 * c3 + 4 * c4 * t) +
+    t4 *
+      (5 * c5 +
+        6 * c6 * t +
+        t2 * (7 * c7 + 8 * c8 * t) +
+        t4 * (9 * c9 + 10 * c10 * t + t2 * (11 * c11)));
   return slope > 0 ? t - (value - target) / slope : t;
 }
+
+/** The septic first guess at c[o …] by Estrin's scheme (see `evaluateS`). */
+function evaluateGuess(c: readonly number[], o: number, x: number): number {
+  const x2 = x * x;
+  return (
+    (c[o] as number) +
+    (c[o + 1] as number) * x +
+    x2 * ((c[o + 2] as number) + (c[o + 3] as number) * x) +
+    x2 *
+      x2 *
+      ((c[o + 4] as number) +
+        (c[o + 5] as number) * x +
+        x2 * ((c[o + 6] as number) + (c[o + 7] as number) * x))
+  );
+}
+if (DEGREE !== 11 || GUESS_SIZE !== 8) throw new Error('evaluateS and evaluateGuess assume these');
 
 /**
  * Inverse of the 4 × 4 matrix [dᵈ/dσᵈ σᵏ at σ = 1] (rows d = 0 … 3, columns k = 4 … 7): it
@@ -1018,7 +1072,7 @@ class CellTable implements ArcLengthParametrization {
     const t = (v - (table[o + 5] as number)) / radius;
     // Clamped to the cell's own range, so rounding in S cannot step outside its neighbours'.
     const start = table[starts + lo] as number;
-    const value = start + radius * horner(table, o + S_OFFSET, DEGREE, t);
+    const value = start + radius * evaluateS(table, o + S_OFFSET, t);
     const end = table[starts + lo + 1] as number;
     return (value < start ? start : value > end ? end : value) as ArcLength;
   }
@@ -1047,7 +1101,7 @@ class CellTable implements ArcLengthParametrization {
     const kind = table[o + 7] as number;
     let t: number;
     if (kind === REGULAR) {
-      t = horner(table, o + GUESS_OFFSET, 7, sigma);
+      t = evaluateGuess(table, o + GUESS_OFFSET, sigma);
       for (let step = table[o + 8] as number; step > 0; step--) {
         t = newtonStep(table, o + S_OFFSET, t, target);
       }
@@ -1086,11 +1140,11 @@ function solveNearCusp(
     kind === CUSP_AT_START || kind === CUSP_AT_END
       ? cuspGuess(cells, o + GUESS_OFFSET, sigma, kind === CUSP_AT_START)
       : kind === ITERATE
-        ? horner(cells, o + GUESS_OFFSET, 7, sigma)
+        ? evaluateGuess(cells, o + GUESS_OFFSET, sigma)
         : 2 * sigma - 1;
   if (!(t > -1 && t < 1)) t = 2 * sigma - 1;
   for (let iteration = 0; iteration < 60; iteration++) {
-    const f = horner(cells, o + S_OFFSET, DEGREE, t) - target;
+    const f = evaluateS(cells, o + S_OFFSET, t) - target;
     // S met to rounding: done (near a cusp S′ → 0 and steps in t would dither at a few ulps).
     if (Math.abs(f) <= 4 * Number.EPSILON * Math.abs(target)) return t;
     if (f < 0) lo = t;
