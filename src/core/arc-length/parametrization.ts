@@ -340,8 +340,16 @@ const MAX_NEWTON_STEPS = 4;
 const cuspGuess = (guess: readonly number[], o: number, sigma: number, atStart: boolean): number =>
   evaluateGuess(guess, o, Math.sqrt(atStart ? sigma : 1 - sigma));
 
-/** Where the Newton steps of a cell are tried out at build time (t, whose σ is then known). */
-const CHECK_POINTS = [-0.5, 0, 0.5];
+/**
+ * Where the Newton steps of a cell are tried out at build time (t, whose σ is then known), the
+ * midpoint first: a two-point Hermite's error is largest near the middle.
+ */
+const CHECK_POINTS = [0, -0.5, 0.5];
+/**
+ * A check point whose first-guess error is at most this fraction of the midpoint's needs no
+ * more steps than the midpoint (e ← K e² from a smaller start), so it is not iterated.
+ */
+const SKIP_BELOW = 0.5;
 /**
  * Below this |t| error Newton is taken to be in its quadratic regime (e ← K e², K = |S″/2S′| of
  * order 1 on a resolved cell): the build predicts further steps instead of running them.
@@ -370,6 +378,7 @@ function newtonStepsNeeded(
   accuracy: number,
 ): number {
   let needed = 0;
+  let middle = 0;
   const guess = o + GUESS_OFFSET;
   for (let p = 0; p < CHECK_POINTS.length; p++) {
     const exact = CHECK_POINTS[p] as number;
@@ -379,6 +388,8 @@ function newtonStepsNeeded(
       cusp === 0 ? evaluateGuess(cell, guess, sigma) : cuspGuess(cell, guess, sigma, cusp === 1);
     let steps = 0;
     let error = Math.abs(t - exact);
+    if (p === 0) middle = error;
+    else if (error <= SKIP_BELOW * middle) continue;
     let rate = 0;
     while (!(error <= accuracy)) {
       if (steps === MAX_NEWTON_STEPS) return -1;
