@@ -6,35 +6,43 @@
  * Build: the curve's breakpoints cut [0, 1] into cells. On a cell [a, b] (t ∈ [−1, 1] maps to
  * u = m + r t) the speed |P′| is sampled at the 7 Gauss–Legendre nodes, and value and slope
  * d|P′|/du = (P′ · P″)/|P′| are taken exactly at both ends. The degree-10 polynomial matching
- * those 11 data is the speed model; its integral S(t) gives s(u) on the cell in closed form.
- * Cells start as 4 per piece between breakpoints (2 for piecewise curves). The model's error is
+ * those 11 data is the speed model; its integral S(t) gives s(u) on the cell in closed form (the
+ * nodes are symmetric, so the product of data and model matrix is taken by parity, half the
+ * work), and the cell's length is its Gauss sum, which equals that integral exactly. Cells
+ * start as 4 per piece between breakpoints (2 for piecewise curves). The model's error is
  * estimated at t = −½, 0, ½ by its gap to the degree-8 model of the 9 values alone (an error of
  * order h⁹ against h¹¹, so an overestimate), divided by the speed there to give an error in u. A
- * cell whose estimate exceeds 3 × `tolerance` is split into as many equal parts (2–4) as that
- * order predicts, adaptively as in Guenter & Parent 1990.
+ * cell whose estimate exceeds 3 × `tolerance` is split, adaptively as in Guenter & Parent 1990:
+ * into as many equal parts (2–4) as that order predicts, or, when its end speeds differ more than
+ * 4× (a sharp turn), a third of the way from its slow end, which grades the cells towards it.
  *
  * Cusps (|P′| → 0 inside a cell: s(u) has a kink in its slope there, which no polynomial fits) are
- * found where a failing cell's speed falls at its start and rises at its end steeply enough to
- * reach ~0 inside: Gauss–Newton on P′(u) = 0, u ← u − (P′ · P″)/|P″|², quadratic at a true cusp
- * and kept inside the cell, locates it and the cell is split there. On each side |P′| is smooth
- * again (≈ |P″(c)| · |u − c|), so the speed model converges as fast as anywhere else; the one-sided
+ * expected where a cell's speed falls at its start and rises at its end steeply enough to reach
+ * ~0 inside (tested on the end nodes before a first-pass cell is sampled, and again when a cell
+ * fails): Gauss–Newton on P′(u) = 0, u ← u − (P′ · P″)/|P″|², quadratic at a true cusp and kept
+ * inside the cell, locates it and the cell is split there. On each side |P′| is smooth again
+ * (≈ |P″(c)| · |u − c|), so the speed model converges as fast as anywhere else; the one-sided
  * slope at the cusp is ±|P″(c)|.
  *
  * Query u(s) (Wang, Kearney & Atkinson 2002: a cheap interpolant first, then Newton): a uniform
  * index over [0, L] finds the cell in O(1); a septic Hermite in s matching u and its first three
- * derivatives at the cell's ends (du/ds = 1/|P′|, …, taken from the cell's own polynomial S, so
- * exactly those of the function being inverted) gives a first u, and 1–4 Newton
- * steps on the polynomial r S(t) = s − s₀ finish it (as many as the build found necessary by
- * running them at three points of the cell; a cell needing more than 4 is split): quadratic
- * convergence, no curve evaluation. Cells touching a cusp (du/ds infinite there) start from a
- * quintic Hermite in w = √σ, which follows the square-root shape of s near the cusp, and take their
- * fixed steps the same way (only a cell at the depth limit or past the budget iterates bracketed
- * Newton on S to convergence). s(u) is one evaluation of S.
+ * derivatives at the cell's ends (du/ds = 1/|P′|, …, taken from the cell's own S, so exactly those
+ * of the function being inverted) gives a first u, and 0–4 Newton steps on the polynomial
+ * r S(t) = s − s₀ finish it: as many as bring t within ⅛ · tolerance / r, which the build finds by
+ * running them at t = 0, −½, ½ of the cell, where the answer is known (steps once in the quadratic
+ * regime are predicted from the rate the first one showed; a cell needing more than 4 is split).
+ * Quadratic convergence, no curve evaluation; S, S′ and the guess are evaluated by Estrin's scheme.
+ * Cells touching a cusp (du/ds infinite there) start from a septic Hermite in w = √σ, which
+ * follows the square-root shape of s near the cusp (its end data from the series inversion of
+ * s ≈ a₂τ² + a₃τ³ + a₄τ⁴), and take their fixed steps the same way (only a cell at the depth
+ * limit or past the budget iterates bracketed Newton on S to convergence). s(u) is one
+ * evaluation of S.
  *
- * Error bound: |u(s) − exact| ≲ `tolerance` (default 1e-11) on every cell whose estimate above is
- * faithful, which `npm run bench` checks against an independent reference (adaptive Gauss to
- * 1e-15 plus bisection) on every benchmark curve. The length L is the sum of the cells' integrals,
- * each as accurate as the 7-point Gauss rule it contains: relative error ~1e-14.
+ * Error bound: |u(s) − exact| ≲ `tolerance` (default 1e-11: the model's share up to the accepted
+ * estimate, the Newton steps' at most ⅛ of it) on every cell whose estimate above is faithful,
+ * which `npm run bench` checks against an independent reference (adaptive Gauss to 1e-15 plus
+ * bisection) on every benchmark curve. The length L is the sum of the cells' Gauss sums: relative
+ * error ~1e-14.
  *
  * Degenerate input: a curve of length 0 (all control points equal) has L = 0, s(u) = 0 and
  * u(s) = 0 for every s (every u names the same point; 0 is its start). A stationary piece inside

@@ -249,6 +249,35 @@ describe('createArcLengthParametrization: degenerate input', () => {
     }
   });
 
+  it('a cusp inside a first-pass cell is cut before that cell is sampled whole', () => {
+    // 4 first-pass cells of 7 Gauss nodes, 5 boundary nodes, the cusp search and the two halves
+    // resampled: sampling the cusp cell first, failing and resampling cost 7 more (52).
+    const p = createArcLengthParametrization(cuspThirdCubic());
+    expect(p.cuspCells).toBe(2);
+    expect(p.evaluations.firstDerivatives).toBeLessThanOrEqual(45);
+    expect(maxParameterError(cuspThirdCubic())).toBeLessThan(1e-10);
+  });
+
+  it('a sharp turn at a knot (speed 0.6 % of its neighbours): cells graded towards it', () => {
+    const curve = createCatmullRom(
+      [
+        [0, 0, 0],
+        [1, 0.6, 0],
+        [2, 0.2, 0.4],
+        [3, 0.8, 0],
+        [4, 0, 0],
+        [3.1, 0.7, 0],
+        [4.5, 1.6, 0.3],
+        [5.5, 1.2, 0.6],
+      ],
+      { parametrization: 'centripetal' },
+    );
+    const p = createArcLengthParametrization(curve);
+    // Equal parts at every level of refinement took 60 cells here; a third off the slow end, 48.
+    expect(p.cells).toBeLessThanOrEqual(50);
+    expect(maxParameterError(curve)).toBeLessThan(1e-10);
+  });
+
   it('clamps s outside [0, L] (three.js returns NaN there) and u outside [0, 1]', () => {
     const p = createArcLengthParametrization(gentleCubic());
     expect(p.parameterAtArcLength(s(-1))).toBe(0);
