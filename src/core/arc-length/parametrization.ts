@@ -96,7 +96,7 @@ const GAUSS_WEIGHTS: readonly number[] = Array.from(GAUSS.weights);
 const DATA = NODE_COUNT + 4; // node values + value and slope at each end
 const DEGREE = DATA; // S has degree DATA (the speed model one less)
 /** Where S starts in a cell, after its header. */
-const S_OFFSET = 9;
+const S_OFFSET = 10;
 /** Where the first guess t(σ) (or t(w) near a cusp) starts in a cell, after S. */
 const GUESS_OFFSET = S_OFFSET + DEGREE + 1;
 /** Coefficients of the first guess: a septic Hermite. */
@@ -340,6 +340,12 @@ const REGULAR = 0;
 const CUSP_AT_START = 1;
 const CUSP_AT_END = 2;
 const CUSP_AT_BOTH = 3;
+/** Monomial coefficients of ((1 + t)/2)^DEGREE. */
+const END_PIN: readonly number[] = Array.from({ length: DEGREE + 1 }, (_, k) => {
+  let binomial = 1;
+  for (let i = 0; i < k; i++) binomial = (binomial * (DEGREE - i)) / (i + 1);
+  return binomial / 2 ** DEGREE;
+});
 /** A regular cell whose septic guess is too rough for a few Newton steps. */
 const ITERATE = 4;
 const MAX_NEWTON_STEPS = 4;
@@ -403,7 +409,7 @@ function newtonStepsNeeded(
       if (steps === MAX_NEWTON_STEPS) return -1;
       if (steps === 0 || error > QUADRATIC_REGIME) {
         // A real step; its result gives the rate K of e ← K e² for the steps after it.
-        t = newtonStep(cell, o + S_OFFSET, t, target);
+        t = newtonStep(cell, o + S_OFFSET, t, target, cell[o + 9] as number);
         const next = Math.abs(t - exact);
         rate = next / (error * error);
         error = next;
@@ -470,9 +476,16 @@ function evaluateS(c: readonly number[], o: number, t: number): number {
 /**
  * One Newton step on S(t) = target for the degree-11 polynomial S at c[o …]: S and S′ (whose
  * coefficients (k + 1)·cₖ₊₁ are formed on the way, off the dependency chain) by Estrin's scheme.
- * A step with S′ ≤ 0 (only possible at a cusp, where S′ = 0) returns t unchanged.
+ * Returns t unchanged when S′ ≤ 0 or the residual is within `noise` (S's rounding level): at a
+ * cusp S′ → 0 as well, and the quotient of two rounding errors would throw t anywhere.
  */
-function newtonStep(c: readonly number[], o: number, t: number, target: number): number {
+function newtonStep(
+  c: readonly number[],
+  o: number,
+  t: number,
+  target: number,
+  noise: number,
+): number {
   const t2 = t * t;
   const t4 = t2 * t2;
   const c1 = c[o + 1] as number;
@@ -500,7 +513,8 @@ function newtonStep(c: readonly number[], o: number, t: number, target: number):
         6 * c6 * t +
         t2 * (7 * c7 + 8 * c8 * t) +
         t4 * (9 * c9 + 10 * c10 * t + t2 * (11 * c11)));
-  return slope > 0 ? t - (value - target) / slope : t;
+  const residual = value - target;
+  return slope > 0 && Math.abs(residual) > noise ? t - residual / slope : t;
 }
 
 /** The septic first guess at c[o …] by Estrin's scheme (see `evaluateS`). */
@@ -594,8 +608,8 @@ class Builder {
   zeroSpeed = 0;
   // Accepted cells in order of u. Layout per cell (CELL_STRIDE numbers):
   // [0] a, [1] b, [2] s₀ (filled by CellTable), [3] length, [4] 1/length, [5] midpoint m,
-  // [6] radius r, [7] kind, [8] Newton steps, [9…20] S coefficients (degree 11), [21…28] the
-  // septic guess t(σ) (or t(w) next to a cusp).
+  // [6] radius r, [7] kind, [8] Newton steps, [9] rounding level of S (16 ε Σ|Sₖ|), [10…21] S
+  // coefficients (degree 11), [22…29] the septic guess t(σ) (or t(w) next to a cusp).
   /**
    * The accepted cells, then (appended by CellTable) the start lengths and the index. A plain
    * array of doubles: V8 allocates it on the JS heap, where a Float64Array of this size would
@@ -797,7 +811,8 @@ class Builder {
     // off again if it is refused.
     const cells = this.cells;
     const o = cells.length;
-    cells.push(a.u, b.u, 0, length, 1 / length, 0.5 * (a.u + b.u), radius, 0, 0);
+    cells.push(a.u, b.u, 0, length, 1 / length, 0.5 * (a.u + b.u), radius, 0, 0, 0);
+    let magnitude = 0;
     for (let k = 0; k <= DEGREE; k++) {
       let c = 0;
       const row = k * DATA;
@@ -806,6 +821,24 @@ class Builder {
       }
       cells.push(c);
     }
+    // Pin the ends exactly: S(−1) = 0 and S(1) = the Gauss sum (the matrix product leaves both off
+    // by its rounding, ~1e-14 relative, which at a cusp, where S′ → 0 too, would send a Newton
+    // step anywhere). ((1 + t)/2)¹¹ carries the second fix: 0 with ten derivatives at −1, 1 at 1.
+    let atStart = 0;
+    let atEnd = 0;
+    for (let k = 0; k <= DEGREE; k++) {
+      const c = cells[o + S_OFFSET + k] as number;
+      atStart += k % 2 === 0 ? c : -c;
+      atEnd += c;
+    }
+    const gap = total - (atEnd - atStart);
+    cells[o + S_OFFSET] = (cells[o + S_OFFSET] as number) - atStart;
+    for (let k = 0; k <= DEGREE; k++) {
+      const c = (cells[o + S_OFFSET + k] as number) + gap * (END_PIN[k] as number);
+      cells[o + S_OFFSET + k] = c;
+      magnitude += Math.abs(c);
+    }
+    cells[o + 9] = 16 * Number.EPSILON * magnitude;
     const startCusp = !(a.speed > zeroSpeed);
     const endCusp = !(b.speed > zeroSpeed);
     let kind = startCusp
@@ -1109,7 +1142,9 @@ class CellTable implements ArcLengthParametrization {
     if (!(total > 0)) return 0;
     const { table, starts } = this;
     const last = this.cells - 1;
-    const x = s < 0 ? 0 : s > total ? total : s;
+    // The ends exactly: s ≤ 0 is the curve's first u, s ≥ L its last.
+    if (!(s < total)) return table[(this.cells - 1) * CELL_STRIDE + 1] as number;
+    const x = s < 0 ? 0 : s;
     let i = (table[this.index + ((x * this.bucketScale) | 0)] as number) | 0;
     while (i < last && x >= (table[starts + i + 1] as number)) i++;
     const o = i * CELL_STRIDE;
@@ -1118,18 +1153,19 @@ class CellTable implements ArcLengthParametrization {
     const radius = table[o + 6] as number;
     const target = offset / radius; // solve S(t) = target
     const kind = table[o + 7] as number;
+    const noise = table[o + 9] as number;
     let t: number;
     if (kind === REGULAR) {
       t = evaluateGuess(table, o + GUESS_OFFSET, sigma);
       for (let step = table[o + 8] as number; step > 0; step--) {
-        t = newtonStep(table, o + S_OFFSET, t, target);
+        t = newtonStep(table, o + S_OFFSET, t, target, noise);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else if ((kind === CUSP_AT_START || kind === CUSP_AT_END) && table[o + 8]! >= 0) {
       // Fixed Newton steps from the √σ guess, counted at build time like a regular cell's.
       t = cuspGuess(table, o + GUESS_OFFSET, sigma, kind === CUSP_AT_START);
       for (let step = table[o + 8] as number; step > 0; step--) {
-        t = newtonStep(table, o + S_OFFSET, t, target);
+        t = newtonStep(table, o + S_OFFSET, t, target, noise);
       }
       t = t < -1 ? -1 : t > 1 ? 1 : t;
     } else {

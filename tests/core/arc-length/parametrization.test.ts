@@ -249,6 +249,33 @@ describe('createArcLengthParametrization: degenerate input', () => {
     }
   });
 
+  it('at the cusp itself (a cell boundary, where S′ → 0 too) u(s) is the cusp, whatever the rounding', () => {
+    // Scaled and turned copies of the cusp cubic change the rounding of every coefficient; a
+    // Newton step taken on a residual and a slope that are both rounding would land anywhere.
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.01, max: 100, noNaN: true }),
+        fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }),
+        fc.tuple(
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: 0.1, max: 1, noNaN: true }),
+        ),
+        (scale, angle, axis) => {
+          const p = createArcLengthParametrization(
+            transformed(cuspCubic(), axis, angle, scale, [1, -2, 3]),
+          );
+          for (const at of [0.25, 0.5, 0.75]) {
+            // s of a cell boundary exactly as the table holds it, and half the length.
+            expect(Math.abs(p.parameterAtArcLength(p.arcLengthAt(u(at))) - at)).toBeLessThan(1e-6);
+          }
+          expect(Math.abs(p.parameterAtArcLength(s(0.5 * p.length)) - 0.5)).toBeLessThan(1e-6);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
   it('a cusp inside a first-pass cell is cut before that cell is sampled whole', () => {
     // 4 first-pass cells of 7 Gauss nodes, 5 boundary nodes, the cusp search and the two halves
     // resampled: sampling the cusp cell first, failing and resampling cost 7 more (52).
