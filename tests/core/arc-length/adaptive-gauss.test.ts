@@ -3,7 +3,7 @@ import { adaptiveGaussArcLength } from '../../../src/core/arc-length/adaptive-ga
 import { createCatmullRom } from '../../../src/core/curves/catmull-rom';
 import { createHelix } from '../../../src/core/curves/helix';
 import type { Parameter } from '../../../src/core/units';
-import { CUSP_LENGTH, cuspCubic, cuspThirdCubic, gentleCubic } from './fixtures';
+import { CUSP_LENGTH, SHARP_TURN_POINTS, cuspCubic, cuspThirdCubic, gentleCubic } from './fixtures';
 
 const u = (x: number) => x as Parameter;
 
@@ -54,16 +54,7 @@ describe('adaptiveGaussArcLength', () => {
   // Regression: near a sharp turn one ulp of u moves |P′| by ~1e-13 of itself, so a 1e-15
   // tolerance was never met and the refinement grew exponentially.
   it('finishes on a sharp Catmull-Rom turn at a tolerance below rounding', () => {
-    const curve = createCatmullRom([
-      [0, 0, 0],
-      [1, 0.6, 0],
-      [2, 0.2, 0.4],
-      [3, 0.8, 0],
-      [4, 0, 0],
-      [3.1, 0.7, 0],
-      [4.5, 1.6, 0.3],
-      [5.5, 1.2, 0.6],
-    ]);
+    const curve = createCatmullRom(SHARP_TURN_POINTS);
     const result = adaptiveGaussArcLength(curve, u(0.5625), u(0.578125), {
       tolerance: 1e-15,
       points: 10,

@@ -11,6 +11,22 @@ export const GENTLE_POINTS: readonly [Vec3, Vec3, Vec3, Vec3] = [
 ];
 export const gentleCubic = (): Curve => createCubicBezier(...GENTLE_POINTS);
 
+/**
+ * The benchmark's Catmull-Rom control points: a hairpin at the fifth point, where a centripetal
+ * curve's speed drops to ~0.6 % of its neighbours' (the first seven make the uniform variant the
+ * tests also use).
+ */
+export const SHARP_TURN_POINTS: readonly Vec3[] = [
+  [0, 0, 0],
+  [1, 0.6, 0],
+  [2, 0.2, 0.4],
+  [3, 0.8, 0],
+  [4, 0, 0],
+  [3.1, 0.7, 0],
+  [4.5, 1.6, 0.3],
+  [5.5, 1.2, 0.6],
+];
+
 /** The issue's cusp cubic: P′(½) = 0, length 2√2 − 1. */
 export const CUSP_POINTS: readonly [Vec3, Vec3, Vec3, Vec3] = [
   [0, 0, 0],

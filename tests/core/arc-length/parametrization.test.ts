@@ -17,6 +17,7 @@ import {
   CUSP_POINTS,
   GENTLE_POINTS,
   QUADRATIC_POINTS,
+  SHARP_TURN_POINTS,
   cubicPolynomial,
   cuspCubic,
   cuspThirdCubic,
@@ -81,16 +82,7 @@ describe('createArcLengthParametrization: u(s) within the stated bound', () => {
     ['quadratic', quadratic],
     [
       'centripetal Catmull-Rom with a sharp turn',
-      () =>
-        createCatmullRom([
-          [0, 0, 0],
-          [1, 0.6, 0],
-          [2, 0.2, 0.4],
-          [3, 0.8, 0],
-          [4, 0, 0],
-          [3.1, 0.7, 0],
-          [4.5, 1.6, 0.3],
-        ]),
+      () => createCatmullRom(SHARP_TURN_POINTS.slice(0, 7)),
     ],
   ];
   for (const [name, make] of curves) {
@@ -286,19 +278,7 @@ describe('createArcLengthParametrization: degenerate input', () => {
   });
 
   it('a sharp turn at a knot (speed 0.6 % of its neighbours): cells graded towards it', () => {
-    const curve = createCatmullRom(
-      [
-        [0, 0, 0],
-        [1, 0.6, 0],
-        [2, 0.2, 0.4],
-        [3, 0.8, 0],
-        [4, 0, 0],
-        [3.1, 0.7, 0],
-        [4.5, 1.6, 0.3],
-        [5.5, 1.2, 0.6],
-      ],
-      { parametrization: 'centripetal' },
-    );
+    const curve = createCatmullRom(SHARP_TURN_POINTS, { parametrization: 'centripetal' });
     const p = createArcLengthParametrization(curve);
     // Equal parts at every level of refinement took 60 cells here; a third off the slow end, 48.
     expect(p.cells).toBeLessThanOrEqual(50);
