@@ -148,20 +148,42 @@ function bezierSpline(points: readonly Vec3[], closed: boolean, mode: BezierMode
   );
 }
 
+/**
+ * The tangents a 'hermite' description is drawn with, one per point, exactly as `createSpline`
+ * uses them: the given tangents where present, the uniform Catmull-Rom tangents
+ * τ(Pᵢ₊₁ − Pᵢ₋₁) (`catmullRomTangents`, tension τ from the description, ½ if none; open ends
+ * reflected) for the missing ones; extra tangents are dropped. Exported so an editor can show
+ * the derived tangents and write them into the description without re-deriving them.
+ * Exact (one subtraction and one product per coordinate). RangeError for non-finite numbers.
+ */
+export function hermiteTangentsOf(description: SplineDescription): readonly Vec3[] {
+  const points = requireFinitePoints(description.points, 'points');
+  const tangents = requireFinitePoints(description.tangents ?? [], 'tangents');
+  if (tangents.length >= points.length) return tangents.slice(0, points.length);
+  const tension = requireFinite(
+    description.catmullRom?.tension ?? DEFAULT_TENSION,
+    'catmullRom.tension',
+  );
+  const derived = catmullRomTangents(points, description.closed ?? false, tension);
+  return points.map((_, i) => tangents[i] ?? (derived[i] as Vec3));
+}
+
 function hermiteSpline(
   points: readonly Vec3[],
   tangents: readonly Vec3[],
   closed: boolean,
   tension: number,
 ): SplineCurve {
+  const completed = hermiteTangentsOf({
+    type: 'hermite',
+    points,
+    tangents,
+    closed,
+    catmullRom: { parametrization: 'uniform', tension },
+  });
   if (tangents.length >= points.length) {
-    return withFallback(
-      createPiecewiseHermite(points, tangents.slice(0, points.length), closed),
-      null,
-    );
+    return withFallback(createPiecewiseHermite(points, completed, closed), null);
   }
-  const derived = catmullRomTangents(points, closed, tension);
-  const completed = points.map((_, i) => tangents[i] ?? (derived[i] as Vec3));
   const fallback =
     tangents.length === 0
       ? 'no tangents: Catmull-Rom tangents are used'
