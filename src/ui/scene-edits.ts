@@ -4,6 +4,8 @@
  * tell by identity what changed. An edit that does not apply (no such curve, index out of range)
  * returns the scene unchanged, which the store ignores.
  */
+import { catmullRomTangents } from '../core/curves/catmull-rom';
+import { hermiteTangentsOf } from '../core/curves/spline';
 import type { Vec3 } from '../core/vector';
 import type {
   BezierMode,
@@ -76,19 +78,16 @@ export function updateCurve(
 }
 
 /**
- * A Hermite curve with explicit tangents keeps one tangent per point: a new point gets the chord
- * direction of its neighbours (Catmull-Rom's choice), so inserting does not kink the curve.
+ * A Hermite curve with explicit tangents keeps one tangent per point: a new point gets the
+ * Catmull-Rom tangent τ(Pᵢ₊₁ − Pᵢ₋₁) of its new neighbours (the one it would have been derived
+ * with), so inserting does not kink the curve. A partial list (from a link) is completed first,
+ * so every tangent stays with its point; derived tangents (an empty list) stay derived.
  */
 function tangentsWithInserted(spec: CurveSpec, index: number, points: readonly Vec3[]): Vec3[] {
-  const tangents = spec.tangents.slice();
-  if (spec.tangents.length !== spec.points.length) return tangents;
-  const before = points[Math.max(0, index - 1)]!;
-  const after = points[Math.min(points.length - 1, index + 1)]!;
-  tangents.splice(index, 0, [
-    (after[0] - before[0]) / 2,
-    (after[1] - before[1]) / 2,
-    (after[2] - before[2]) / 2,
-  ]);
+  if (spec.tangents.length === 0) return [];
+  const tangents = hermiteTangentsOf(spec).slice();
+  const derived = catmullRomTangents(points, spec.closed, spec.catmullRom.tension);
+  tangents.splice(index, 0, derived[index]!);
   return tangents;
 }
 
@@ -149,13 +148,53 @@ export function deletePoint(scene: Scene, curveId: string, index: number): Scene
   return updateCurve(scene, curveId, (curve) => {
     if (index < 0 || index >= curve.points.length) return curve;
     const points = curve.points.filter((_, i) => i !== index);
+    // Tangent i belongs to point i: it leaves with its point (a partial list stays partial).
     const tangents =
-      curve.tangents.length === curve.points.length
-        ? curve.tangents.filter((_, i) => i !== index)
-        : curve.tangents;
+      index < curve.tangents.length ? curve.tangents.filter((_, i) => i !== index) : curve.tangents;
     return { ...curve, points, tangents };
   });
 }
+
+const sameVec3 = (a: Vec3, b: Vec3): boolean => a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
+
+/**
+ * The curve's tangents written into its spec: a Hermite curve whose tangents are derived (an
+ * empty or partial list) gets the tangents it is drawn with now (core `hermiteTangentsOf`), so
+ * it looks exactly the same but each tangent can then be edited without the others moving.
+ * Unchanged for another family, for a curve without points, or when every tangent is given.
+ */
+export function materializeTangents(scene: Scene, curveId: string): Scene {
+  return updateCurve(scene, curveId, (curve) =>
+    curve.type !== 'hermite' ||
+    curve.points.length === 0 ||
+    curve.tangents.length === curve.points.length
+      ? curve
+      : { ...curve, tangents: hermiteTangentsOf(curve) },
+  );
+}
+
+/**
+ * Sets the tangent of point `index` of a Hermite curve (dP/du at the point, in the segments' own
+ * parameter; its Bézier control point is P + T/3). Derived tangents are materialized first, so
+ * only this one changes. Unchanged for another family, an index out of range, or the same value.
+ */
+export function setTangent(scene: Scene, curveId: string, index: number, tangent: Vec3): Scene {
+  const curve = scene.curves.find((c) => c.id === curveId);
+  if (curve === undefined || curve.type !== 'hermite') return scene;
+  if (!Number.isInteger(index) || index < 0 || index >= curve.points.length) return scene;
+  if (sameVec3(hermiteTangentsOf(curve)[index]!, tangent)) return scene;
+  return updateCurve(materializeTangents(scene, curveId), curveId, (materialized) => {
+    const tangents = materialized.tangents.slice();
+    tangents[index] = tangent;
+    return { ...materialized, tangents };
+  });
+}
+
+/** Back to derived tangents (Catmull-Rom-style: an empty list); unchanged if already derived. */
+export const deriveTangents = (scene: Scene, curveId: string): Scene =>
+  updateCurve(scene, curveId, (curve) =>
+    curve.tangents.length === 0 ? curve : { ...curve, tangents: [] },
+  );
 
 export const setCurveVariant = (scene: Scene, curveId: string, variant: CurveVariant): Scene =>
   updateCurve(scene, curveId, (curve) => withVariant(curve, variant));

@@ -5,10 +5,17 @@ import fc from 'fast-check';
 import { defaultScene } from '../../../src/sim/default-scene';
 import { validateScene } from '../../../src/sim/schema';
 import type { Scene } from '../../../src/sim/scene';
+import { catmullRomTangents } from '../../../src/core/curves/catmull-rom';
+import type { Vec3 } from '../../../src/core/vector';
+import { curveOf } from '../../../src/sim/build-curve';
+import { decodeScene, encodeScene } from '../../../src/sim/codec';
 import {
   appendPoint,
   CURVE_VARIANTS,
   deletePoint,
+  deriveTangents,
+  materializeTangents,
+  setTangent,
   insertAfter,
   insertPoint,
   movePoint,
@@ -126,6 +133,163 @@ describe('scene edits', () => {
       fc.property(fc.array(edit, { maxLength: 20 }), (edits) => {
         const result = edits.reduce((s, e) => e(s), scene);
         expect(validateScene(result).ok).toBe(true);
+      }),
+      { numRuns: 200 },
+    );
+  });
+});
+
+/** The default scene's curve as a Hermite curve with derived tangents (an empty list). */
+const hermiteScene = (closed = false): Scene => ({
+  ...scene,
+  curves: [{ ...scene.curves[0]!, type: 'hermite', tangents: [], closed }],
+});
+
+/** Largest distance between two curves' points at 401 equal steps of u. */
+function curveDistance(a: Scene, b: Scene): number {
+  const ca = curveOf(a.curves[0]!);
+  const cb = curveOf(b.curves[0]!);
+  let largest = 0;
+  for (let i = 0; i <= 400; i += 1) {
+    const p = ca.point(i / 400);
+    const q = cb.point(i / 400);
+    largest = Math.max(largest, Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+  }
+  return largest;
+}
+
+describe('Hermite tangent edits', () => {
+  it('materializes derived tangents as the Catmull-Rom tangents, drawing the same curve', () => {
+    for (const closed of [false, true]) {
+      const derived = hermiteScene(closed);
+      const materialized = materializeTangents(derived, id);
+      const spec = derived.curves[0]!;
+      expect(materialized.curves[0]!.tangents).toEqual(
+        catmullRomTangents(spec.points, closed, spec.catmullRom.tension),
+      );
+      expect(curveDistance(derived, materialized)).toBe(0);
+      // Already materialized, or not a Hermite curve: nothing to do.
+      expect(materializeTangents(materialized, id)).toBe(materialized);
+      expect(materializeTangents(scene, id)).toBe(scene);
+    }
+  });
+
+  it('sets one tangent of a derived curve and leaves the others where they were drawn', () => {
+    const derived = hermiteScene();
+    const drawn = materializeTangents(derived, id).curves[0]!.tangents;
+    const edited = setTangent(derived, id, 2, [4, 1, -2]);
+    const tangents = edited.curves[0]!.tangents;
+    expect(tangents).toHaveLength(points.length);
+    tangents.forEach((t, i) => expect(t).toEqual(i === 2 ? [4, 1, -2] : drawn[i]));
+    expect(edited.curves[0]!.points).toBe(points);
+    expect(edited.objects).toBe(scene.objects);
+    expect(validateScene(edited).ok).toBe(true);
+    // Only the two segments that meet at point 2 change (u in [1/n, 3/n] of n segments).
+    const n = points.length - 1;
+    const before = curveOf(derived.curves[0]!);
+    const after = curveOf(edited.curves[0]!);
+    for (let i = 0; i <= 100; i += 1) {
+      const u = i / 100;
+      const distance = Math.hypot(
+        ...([0, 1, 2] as const).map((k) => before.point(u)[k] - after.point(u)[k]),
+      );
+      if (u <= 1 / n || u >= 3 / n) expect(distance, `u = ${u}`).toBeLessThan(1e-12);
+    }
+    expect(curveDistance(derived, edited)).toBeGreaterThan(0.05);
+    // Its end is the Hermite end condition: P'(u) = n T at point 2 (u = 2/n, m = n segments).
+    const velocity = after.firstDerivative(2 / n);
+    expect(velocity.map((c) => c / n)).toEqual([4, 1, -2].map((c) => expect.closeTo(c, 12)));
+  });
+
+  it('refuses a tangent edit that does not apply, returning the same scene', () => {
+    const derived = hermiteScene();
+    const drawn = materializeTangents(derived, id).curves[0]!.tangents;
+    expect(setTangent(derived, id, 1, drawn[1]!)).toBe(derived);
+    expect(setTangent(derived, id, points.length, [1, 0, 0])).toBe(derived);
+    expect(setTangent(derived, id, -1, [1, 0, 0])).toBe(derived);
+    expect(setTangent(derived, 'no-such-curve', 0, [1, 0, 0])).toBe(derived);
+    // Tangents are Hermite data: the default Catmull-Rom curve has none to set.
+    expect(setTangent(scene, id, 0, [1, 0, 0])).toBe(scene);
+  });
+
+  it('derives the tangents again: an empty list and the Catmull-Rom curve back', () => {
+    const derived = hermiteScene();
+    const edited = setTangent(derived, id, 0, [0, 5, 0]);
+    const reset = deriveTangents(edited, id);
+    expect(reset.curves[0]!.tangents).toEqual([]);
+    expect(curveDistance(derived, reset)).toBe(0);
+    expect(deriveTangents(reset, id)).toBe(reset);
+  });
+
+  it('keeps each explicit tangent with its point when points are inserted and deleted', () => {
+    const edited = setTangent(hermiteScene(), id, 1, [2, 2, 2]);
+    const tangents = edited.curves[0]!.tangents;
+    const inserted = insertAfter(edited, id, 1).curves[0]!;
+    expect(inserted.tangents).toHaveLength(points.length + 1);
+    expect(inserted.tangents[1]).toEqual([2, 2, 2]);
+    expect(inserted.tangents.slice(3)).toEqual(tangents.slice(2));
+    // The new point gets the tangent Catmull-Rom would derive there: τ(P₃ − P₁).
+    const tension = inserted.catmullRom.tension;
+    const expected = ([0, 1, 2] as const).map(
+      (k) => tension * (inserted.points[3]![k] - inserted.points[1]![k]),
+    );
+    expect(inserted.tangents[2]).toEqual(expected.map((c) => expect.closeTo(c, 14)));
+    const deleted = deletePoint(edited, id, 0).curves[0]!;
+    expect(deleted.tangents).toEqual(tangents.slice(1));
+    expect(deleted.tangents[0]).toEqual([2, 2, 2]);
+  });
+
+  it('keeps a partial tangent list (from a link) aligned with its points on delete and insert', () => {
+    const partial: Scene = {
+      ...scene,
+      curves: [{ ...scene.curves[0]!, type: 'hermite', tangents: [[1, 0, 0] as Vec3, [0, 1, 0]] }],
+    };
+    expect(deletePoint(partial, id, 0).curves[0]!.tangents).toEqual([[0, 1, 0]]);
+    expect(deletePoint(partial, id, 3).curves[0]!.tangents).toEqual([
+      [1, 0, 0],
+      [0, 1, 0],
+    ]);
+    const inserted = insertPoint(partial, id, 0, [9, 9, 9]).curves[0]!;
+    expect(inserted.tangents).toHaveLength(inserted.points.length);
+    expect(inserted.tangents.slice(1, 3)).toEqual([
+      [1, 0, 0],
+      [0, 1, 0],
+    ]);
+  });
+
+  it('carries an edited tangent through the link: encode, then decode, gives it back exactly', async () => {
+    const edited = setTangent(hermiteScene(), id, 3, [0.1, -2.75, 1 / 3]);
+    const decoded = await decodeScene(await encodeScene(edited));
+    expect(decoded.ok).toBe(true);
+    if (!decoded.ok) return;
+    expect(decoded.scene.curves[0]!.tangents).toEqual(edited.curves[0]!.tangents);
+    expect(decoded.scene.curves[0]!.tangents[3]).toEqual([0.1, -2.75, 1 / 3]);
+    const derived = await decodeScene(await encodeScene(deriveTangents(edited, id)));
+    expect(derived.ok && derived.scene.curves[0]!.tangents).toEqual([]);
+  });
+
+  it('keeps a Hermite scene valid under any sequence of point and tangent edits (property)', () => {
+    const coordinate = fc.double({ min: -100, max: 100, noNaN: true });
+    const vector = fc.tuple(coordinate, coordinate, coordinate);
+    const edit = fc.oneof(
+      fc.tuple(fc.nat(12), vector).map(
+        ([i, t]) =>
+          (s: Scene) =>
+            setTangent(s, id, i, t),
+      ),
+      fc.nat(12).map((i) => (s: Scene) => insertAfter(s, id, i)),
+      fc.nat(12).map((i) => (s: Scene) => deletePoint(s, id, i)),
+      vector.map((p) => (s: Scene) => appendPoint(s, id, p)),
+      fc.constant((s: Scene) => deriveTangents(s, id)),
+      fc.boolean().map((c) => (s: Scene) => setClosed(s, id, c)),
+    );
+    fc.assert(
+      fc.property(fc.array(edit, { maxLength: 20 }), (edits) => {
+        const result = edits.reduce((s, e) => e(s), hermiteScene());
+        const curve = result.curves[0]!;
+        expect(validateScene(result).ok).toBe(true);
+        // Explicit tangents are always one per point, or derived (none).
+        expect([0, curve.points.length]).toContain(curve.tangents.length);
       }),
       { numRuns: 200 },
     );
