@@ -2,6 +2,17 @@
  * The user's curves as the editor shows them: each curve as a line, its control polygon, and a
  * handle per point (one InstancedMesh for all handles, the selected one highlighted). Geometry is
  * rebuilt only when a curve's spec changes (specs are immutable values, so identity says it).
+ *
+ * Every Hermite curve also shows its tangents, given or derived: a short line from each point Pᵢ
+ * to a tangent handle at Pᵢ + Tᵢ/3 (smaller diamonds in another colour, one more InstancedMesh).
+ * That tip is the Bézier-equivalent control point: the Hermite segment from P₀ to P₁ with
+ * tangents T₀, T₁ is the cubic Bézier with control points P₀, P₀ + T₀/3, P₁ − T₁/3, P₁ (both
+ * have P(0) = P₀, P(1) = P₁, P′(0) = 3(B₁ − B₀) = T₀ and P′(1) = 3(B₃ − B₂) = T₁, and a cubic is
+ * fixed by these four), so the handle's distance from its point is a third of the tangent's
+ * length, the distance the Bézier control polygon shows. All Hermite curves rather than only the
+ * selected one: the tangents are the curve's data just as its points are (whose handles are
+ * shown on every curve), so the picture matches the lecture's and a handle can be grabbed
+ * without selecting its curve first.
  */
 import {
   BufferGeometry,
@@ -13,8 +24,10 @@ import {
   Line,
   LineBasicMaterial,
   LineLoop,
+  LineSegments,
   Matrix4,
   MeshLambertMaterial,
+  OctahedronGeometry,
   Quaternion,
   SphereGeometry,
   Vector3,
@@ -23,6 +36,8 @@ import {
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { hermiteTangentsOf } from '../core/curves/spline';
+import type { Vec3 } from '../core/vector';
 import type { CurveSpec, Scene } from '../sim/scene';
 import { curveOf } from '../sim/build-curve';
 import type { LayerContext } from './layer';
@@ -33,6 +48,27 @@ export const CURVE_COLOR = 0x1f2a44;
 export const POLYGON_COLOR = 0x8a94a6;
 export const HANDLE_COLOR = 0x3a4a6b;
 export const SELECTED_HANDLE_COLOR = 0xe0245e;
+export const TANGENT_COLOR = 0x0f8a66;
+export const SELECTED_TANGENT_COLOR = 0xe0245e;
+
+/** A tangent handle is this fraction of a point handle's size (a smaller target, on purpose). */
+const TANGENT_HANDLE_SIZE = 0.7;
+
+/** Where the tangent handle of point p with tangent t sits: p + t/3, the Bézier control point. */
+export function tangentHandle(point: Vec3, tangent: Vec3): Vec3 {
+  return [point[0] + tangent[0] / 3, point[1] + tangent[1] / 3, point[2] + tangent[2] / 3];
+}
+
+/**
+ * The tangent handles a curve shows, one per point in point order: for a Hermite curve with two
+ * or more points, Pᵢ + Tᵢ/3 with the tangents it is drawn with (given or derived, core
+ * `hermiteTangentsOf`); none for another family or a single point (whose tangent is ignored).
+ */
+export function tangentHandlesOf(spec: CurveSpec): readonly Vec3[] {
+  if (spec.type !== 'hermite' || spec.points.length < 2) return [];
+  const tangents = hermiteTangentsOf(spec);
+  return spec.points.map((p, i) => tangentHandle(p, tangents[i]!));
+}
 
 /** Samples per curve segment for the drawn line; enough that a cubic looks smooth at 4K. */
 const SAMPLES_PER_SEGMENT = 48;
@@ -45,6 +81,11 @@ export interface CurveLayer extends CameraAwareLayer {
   sampleCount(curveId: string): number;
   /** The drawn samples of a curve's line, x y z per sample (for tests). */
   linePositions(curveId: string): Float32Array;
+  /**
+   * Which handle instance `instance` of the mesh 'tangent handles' is (for tests and picking
+   * checks): the curve and point whose tangent it shows, or null past the drawn count.
+   */
+  tangentHandleAt(instance: number): { curveId: string; pointIndex: number } | null;
 }
 
 /** The curve is drawn 3 CSS pixels wide, so it reads on a lecture-hall projector. */
@@ -97,12 +138,25 @@ export function createCurveLayer(): CurveLayer {
     opacity: 0.8,
   });
   const handleGeometry = new SphereGeometry(1, 16, 12);
+  const tangentHandleGeometry = new OctahedronGeometry(1);
   const handleMaterial = new MeshLambertMaterial({ color: 0xffffff });
-  let handles = new InstancedMesh(handleGeometry, handleMaterial, 16);
-  handles.instanceMatrix.setUsage(DynamicDrawUsage);
-  handles.name = 'handles';
-  handles.frustumCulled = false;
-  object.add(handles);
+  const tangentLineMaterial = new LineBasicMaterial({ color: TANGENT_COLOR });
+  const instances = (geometry: BufferGeometry, name: string, capacity: number): InstancedMesh => {
+    const mesh = new InstancedMesh(geometry, handleMaterial, capacity);
+    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
+    mesh.name = name;
+    mesh.frustumCulled = false;
+    object.add(mesh);
+    return mesh;
+  };
+  let handles = instances(handleGeometry, 'handles', 16);
+  let tangentHandles = instances(tangentHandleGeometry, 'tangent handles', 16);
+  /** The curve and point of each tangent handle instance, in instance order. */
+  let tangentOwners: { curveId: string; pointIndex: number }[] = [];
+  const tangentLines = new LineSegments(new BufferGeometry(), tangentLineMaterial);
+  tangentLines.name = 'tangent lines';
+  tangentLines.frustumCulled = false;
+  object.add(tangentLines);
 
   let scene: Scene | null = null;
   let showPolygon = true;
@@ -113,21 +167,19 @@ export function createCurveLayer(): CurveLayer {
   let lastUnit = -1;
   let handlesDirty = true;
 
-  const ensureCapacity = (count: number): void => {
-    if (count <= handles.instanceMatrix.count) return;
-    object.remove(handles);
-    handles.dispose();
-    handles = new InstancedMesh(handleGeometry, handleMaterial, Math.max(count, handles.count * 2));
-    handles.instanceMatrix.setUsage(DynamicDrawUsage);
-    handles.name = 'handles';
-    handles.frustumCulled = false;
-    object.add(handles);
+  /** The mesh, or a bigger one in its place when it holds fewer than `count` instances. */
+  const withCapacity = (mesh: InstancedMesh, count: number): InstancedMesh => {
+    const capacity = mesh.instanceMatrix.count;
+    if (count <= capacity) return mesh;
+    object.remove(mesh);
+    mesh.dispose();
+    return instances(mesh.geometry, mesh.name, Math.max(count, capacity * 2));
   };
 
   const refreshHandles = (unit: number): void => {
     if (scene === null) return;
     const total = scene.curves.reduce((n, c) => n + c.points.length, 0);
-    ensureCapacity(total);
+    handles = withCapacity(handles, total);
     let index = 0;
     const size = unit * 0.9;
     for (const curve of scene.curves) {
@@ -144,6 +196,41 @@ export function createCurveLayer(): CurveLayer {
     handles.count = index;
     handles.instanceMatrix.needsUpdate = true;
     if (handles.instanceColor) handles.instanceColor.needsUpdate = true;
+
+    const tips = scene.curves.map(tangentHandlesOf);
+    tangentHandles = withCapacity(
+      tangentHandles,
+      tips.reduce((n, t) => n + t.length, 0),
+    );
+    tangentOwners = [];
+    const tangentSize = size * TANGENT_HANDLE_SIZE;
+    scene.curves.forEach((curve, c) => {
+      tips[c]!.forEach((tip, i) => {
+        const isSelected = curve.id === selected.curveId && i === selected.pointIndex;
+        const s = isSelected ? tangentSize * 1.35 : tangentSize;
+        position.set(tip[0], tip[1], tip[2]);
+        scale.set(s, s, s);
+        tangentHandles.setMatrixAt(tangentOwners.length, matrix.compose(position, identity, scale));
+        tangentHandles.setColorAt(
+          tangentOwners.length,
+          color.setHex(isSelected ? SELECTED_TANGENT_COLOR : TANGENT_COLOR),
+        );
+        tangentOwners.push({ curveId: curve.id, pointIndex: i });
+      });
+    });
+    tangentHandles.count = tangentOwners.length;
+    tangentHandles.instanceMatrix.needsUpdate = true;
+    if (tangentHandles.instanceColor) tangentHandles.instanceColor.needsUpdate = true;
+  };
+
+  /** One segment Pᵢ → Pᵢ + Tᵢ/3 per tangent handle of every Hermite curve. */
+  const syncTangentLines = (next: Scene): void => {
+    const segments: number[] = [];
+    for (const curve of next.curves) {
+      tangentHandlesOf(curve).forEach((tip, i) => segments.push(...curve.points[i]!, ...tip));
+    }
+    setGeometry(tangentLines, new Float32Array(segments));
+    tangentLines.visible = segments.length > 0;
   };
 
   const setGeometry = (line: Line, positions: Float32Array): void => {
@@ -210,6 +297,7 @@ export function createCurveLayer(): CurveLayer {
       scene = next;
       if (curvesChanged) {
         syncCurves(next);
+        syncTangentLines(next);
         handlesDirty = true;
       }
       showPolygon = next.view.controlPolygon;
@@ -224,6 +312,7 @@ export function createCurveLayer(): CurveLayer {
     },
     sampleCount: (curveId) => visuals.get(curveId)?.samples ?? 0,
     linePositions: (curveId) => visuals.get(curveId)?.positions ?? new Float32Array(0),
+    tangentHandleAt: (instance) => tangentOwners[instance] ?? null,
     beforeRender(camera: PerspectiveCamera, target: Vector3) {
       const unit = screenUnit(camera, target);
       if (!handlesDirty && unit === lastUnit) return;
@@ -238,9 +327,13 @@ export function createCurveLayer(): CurveLayer {
       }
       lineMaterial.dispose();
       polygonMaterial.dispose();
+      tangentLines.geometry.dispose();
+      tangentLineMaterial.dispose();
       handleGeometry.dispose();
+      tangentHandleGeometry.dispose();
       handleMaterial.dispose();
       handles.dispose();
+      tangentHandles.dispose();
     },
   };
 }
