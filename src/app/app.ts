@@ -15,6 +15,7 @@ import { createCurveLayer } from '../scene/curve-layer';
 import type { LayerContext, SceneLayer } from '../scene/layer';
 import { createFitLayer } from '../scene/fit-layer';
 import { createObjectLayer } from '../scene/object-layer';
+import type { OrientationGizmo } from '../scene/orientation-gizmo';
 import { createOrientationLayer } from '../scene/orientation-layer';
 import { createTrailLayer } from '../scene/trail-layer';
 import { Viewport, type CameraView } from '../scene/viewport';
@@ -47,6 +48,8 @@ export interface MotionLabHandle {
   readonly viewport: Viewport;
   readonly notices: Notices;
   readonly sharing: Sharing;
+  /** The rotate gizmo of orientation keys, once the side panels are mounted (null in an embed). */
+  orientationGizmo(): OrientationGizmo | null;
   /** Bead centres as drawn. */
   beads(set: BeadSet): Vec3[];
   /** Where each moving object was last drawn, in scene order. */
@@ -276,12 +279,31 @@ export async function startApp(
   // arc-length method of the curve) are loaded and mounted right after the first frame is on
   // screen, from their own chunk (side-panels.ts).
   let mountPanels = async (): Promise<void> => undefined;
+  let orientationGizmo: OrientationGizmo | null = null;
+  const toggleRotateGizmo = (): void => {
+    if (orientationGizmo === null) return;
+    orientationGizmo.setEnabled(!orientationGizmo.enabled);
+    notify(
+      !orientationGizmo.enabled
+        ? 'Rotate gizmo off (R turns it on again).'
+        : orientationGizmo.visible
+          ? 'Rotate gizmo on: drag a ring to turn the selected key.'
+          : 'Rotate gizmo on: select a key in the Orientation panel to turn it.',
+    );
+  };
   if (!sharing.embed) {
     const toolbar = toolbarSlot;
     mountToolbar(toolbar, store, editor, actions);
     mountPanels = async () => {
       const { mountSidePanels } = await import('./side-panels');
-      mountSidePanels(main, context, store, editor, actions);
+      orientationGizmo = mountSidePanels(
+        main,
+        context,
+        store,
+        editor,
+        actions,
+        viewport,
+      ).orientationGizmo;
     };
     attachEditor(viewport, store, editor, notify);
     attachKeyboard(window, {
@@ -301,7 +323,9 @@ export async function startApp(
       insertPoint: actions.insertPoint,
       toggleDrawMode: () => editor.setDrawMode(!editor.drawMode),
       newCurve: actions.newCurve,
+      toggleRotateGizmo,
       escape: () => {
+        if (orientationGizmo?.leave()) return;
         if (editor.drawMode) editor.setDrawMode(false);
         else editor.select({ pointIndex: null });
       },
@@ -319,6 +343,7 @@ export async function startApp(
       insertPoint: () => undefined,
       toggleDrawMode: () => undefined,
       newCurve: () => undefined,
+      toggleRotateGizmo: () => undefined,
       escape: () => undefined,
     });
   }
@@ -407,6 +432,7 @@ export async function startApp(
     viewport,
     notices,
     sharing,
+    orientationGizmo: () => orientationGizmo,
     beads: (set) => beadLayer.positions(set),
     objectPositions: () => objectLayer.positions(),
     stats,

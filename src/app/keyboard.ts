@@ -4,7 +4,9 @@
  *
  * Space play/pause · ←/→ step a frame · Home/End first/last frame · Ctrl+Z undo ·
  * Ctrl+Shift+Z or Ctrl+Y redo · Delete/Backspace delete the selected point · I insert a point
- * after it · D draw mode · N new curve · Escape leave draw mode, then clear the selection.
+ * after it · D draw mode · N new curve · R the rotate gizmo of the selected orientation key on /
+ * off · Escape leave the rotate gizmo (a drag in progress snaps back), then draw mode, then clear
+ * the selection.
  */
 import { isTyping } from '../ui/dom';
 
@@ -19,6 +21,7 @@ export interface ShortcutActions {
   insertPoint(): void;
   toggleDrawMode(): void;
   newCurve(): void;
+  toggleRotateGizmo(): void;
   escape(): void;
 }
 
@@ -32,7 +35,8 @@ export const SHORTCUTS: readonly { readonly keys: string; readonly action: strin
   { keys: 'N', action: 'New curve (then click to place its points)' },
   { keys: 'I', action: 'Insert a point after the selected one' },
   { keys: 'Delete, Backspace', action: 'Delete the selected point' },
-  { keys: 'Esc', action: 'Leave draw mode, then clear the selection' },
+  { keys: 'R', action: 'Rotate gizmo on / off for the selected orientation key' },
+  { keys: 'Esc', action: 'Leave the rotate gizmo, then draw mode, then clear the selection' },
   { keys: 'Shift + drag', action: 'Move a point towards or away from the camera' },
 ];
 
@@ -67,6 +71,8 @@ export function shortcutFor(
       return 'toggleDrawMode';
     case 'n':
       return 'newCurve';
+    case 'r':
+      return 'toggleRotateGizmo';
     case 'Escape':
       return 'escape';
     default:

@@ -1,19 +1,28 @@
 /**
  * The side panel with the lecture's panels and the point inspector. The app loads this module
  * with a dynamic import after the first frame is on screen: the panels (their plots, the
- * arc-length method tables, the orientation and fitting editors) are a separate chunk that the
- * first picture does not wait for.
+ * arc-length method tables, the orientation and fitting editors) and the orientation keys'
+ * rotate gizmo are a separate chunk that the first picture does not wait for.
  */
 import type { SceneStore } from '../sim/store';
+import { createOrientationGizmo, type OrientationGizmo } from '../scene/orientation-gizmo';
+import type { Viewport } from '../scene/viewport';
 import type { AppContext } from '../ui/context';
 import type { EditorState } from '../ui/editor-state';
 import { mountArcLengthPanel } from '../ui/panels/arc-length-panel';
 import { mountFittingPanel } from '../ui/panels/fitting-panel';
+import { setKeyRotation, withOrientation } from '../ui/panels/orientation-edit';
 import { mountOrientationPanel } from '../ui/panels/orientation-panel';
 import { mountSpeedPanel } from '../ui/panels/speed-panel';
 import { mountPointInspector, type InspectorActions } from '../ui/point-inspector';
 import { mountSceneSettings } from '../ui/scene-settings';
 import { mountSidePanel, type SidePanel } from '../ui/side-panel';
+
+export interface SidePanels {
+  readonly side: SidePanel;
+  /** The rotate gizmo of the Orientation panel's selected key, in the 3D view. */
+  readonly orientationGizmo: OrientationGizmo;
+}
 
 /** Mounts the side panel into `main` (Arc length shown first) with the inspector in its header. */
 export function mountSidePanels(
@@ -22,10 +31,15 @@ export function mountSidePanels(
   store: SceneStore,
   editor: EditorState,
   actions: InspectorActions,
-): SidePanel {
+  viewport: Viewport,
+): SidePanels {
+  const orientationGizmo = createOrientationGizmo(viewport, store, {
+    setKeyRotation: (scene, objectId, frame, q) =>
+      withOrientation(scene, objectId, (spec) => setKeyRotation(spec, frame, q)),
+  });
   const side = mountSidePanel(
     main,
-    context,
+    { ...context, orientationGizmo },
     [
       { id: 'arc-length', label: 'Arc length', mount: mountArcLengthPanel },
       { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
@@ -36,5 +50,5 @@ export function mountSidePanels(
     'arc-length',
   );
   mountPointInspector(side.header, store, editor, actions);
-  return side;
+  return { side, orientationGizmo };
 }

@@ -17,6 +17,31 @@ export interface AppContext {
   onSelection(listener: () => void): () => void;
   /** Show a message to the user (errors from bad input, confirmations). */
   notify(message: string, kind?: 'info' | 'error'): void;
+  /** The 3D view's rotate gizmo for orientation keys; absent where there is no view (tests, embeds). */
+  readonly orientationGizmo?: OrientationGizmoControl;
+}
+
+/** One orientation key of one object, named by the object's id and the key's frame. */
+export interface OrientationKeyRef {
+  readonly objectId: string;
+  readonly frame: number;
+}
+
+/**
+ * What the Orientation panel tells the rotate gizmo and reads from it. The gizmo turns the key
+ * the panel has selected (the panel says null when nothing is selected or it closes) and writes
+ * the key through the store, so the panel only follows the store as it does for every edit.
+ */
+export interface OrientationGizmoControl {
+  selectKey(key: OrientationKeyRef | null): void;
+  /** The user's switch (R, Escape, the panel's checkbox). */
+  readonly enabled: boolean;
+  setEnabled(enabled: boolean): void;
+  /** The rings' axes: the key's own body axes, or the world's. */
+  readonly space: 'local' | 'world';
+  setSpace(space: 'local' | 'world'): void;
+  /** Called when `enabled` or `space` change; returns an unsubscribe. */
+  onChange(listener: () => void): () => void;
 }
 
 /** A panel mounted into a container. `dispose` removes its listeners and DOM. */

@@ -5,7 +5,9 @@
  * ghosts are shown beside the object; adds keys at the current frame (from the object's current
  * orientation), selects, edits (orientation-key-editor.ts) and deletes them; applies the
  * lecture's demonstrations as presets; and reads the plots of angle, angular speed and |q|
- * against frames, with the shared cursor at the current frame.
+ * against frames, with the shared cursor at the current frame. The selected key can also be
+ * turned with the rotate gizmo in the 3D view (the context's `orientationGizmo`): the panel tells
+ * it which key is selected, and offers its on/off switch and its axes.
  *
  * Every change is one commit to the store: undoable, and part of the link.
  */
@@ -173,6 +175,50 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     },
   });
 
+  // The rotate gizmo in the 3D view, when the app has one.
+  const gizmo = ctx.orientationGizmo;
+  const gizmoOn = checkbox((checked) => gizmo?.setEnabled(checked));
+  const gizmoSpace = element('select');
+  gizmoSpace.setAttribute('aria-label', 'Gizmo axes');
+  for (const [value, label] of [
+    ['local', 'the key’s own axes'],
+    ['world', 'the world’s x, y, z'],
+  ] as const) {
+    const option = element('option', label);
+    option.value = value;
+    gizmoSpace.append(option);
+  }
+  gizmoSpace.addEventListener('change', () =>
+    gizmo?.setSpace(gizmoSpace.value as 'local' | 'world'),
+  );
+  const gizmoControls = element('div', '', 'orientation-gizmo-controls');
+  gizmoControls.style.cssText = 'display: grid; gap: 0.35rem;';
+  gizmoControls.append(
+    labelled(' Rotate gizmo in the 3D view (R; Esc leaves it)', gizmoOn),
+    labelled('Rings about ', gizmoSpace),
+    element(
+      'p',
+      'Drag a ring to turn the selected key about that axis, the outer ring to turn it about the line of sight, inside the rings to turn it freely. The gizmo sits where the object is at the key’s frame. One drag is one undo step.',
+      'ml-note',
+    ),
+  );
+  gizmoOn.parentElement?.prepend(gizmoOn);
+  gizmoControls.hidden = gizmo === undefined;
+  const showGizmo = (): void => {
+    if (!gizmo) return;
+    gizmoOn.checked = gizmo.enabled;
+    gizmoSpace.value = gizmo.space;
+    gizmoSpace.disabled = !gizmo.enabled;
+  };
+  showGizmo();
+  let gizmoKey: { objectId: string; frame: number } | null = null;
+  /** Tells the gizmo the selected key, when it changed. */
+  const selectGizmoKey = (next: { objectId: string; frame: number } | null): void => {
+    if (next?.objectId === gizmoKey?.objectId && next?.frame === gizmoKey?.frame) return;
+    gizmoKey = next;
+    gizmo?.selectKey(next);
+  };
+
   const readout = element('p', '', 'orientation-readout');
   readout.style.fontVariantNumeric = 'tabular-nums';
   const plotsHost = element('div');
@@ -190,6 +236,7 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     keyButtons,
     keyNote,
     editor.element,
+    gizmoControls,
     element('h3', 'Compare the methods'),
     readout,
     plotHint,
@@ -238,6 +285,7 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     body.hidden = object === null;
     if (!object) {
       objectLine.textContent = '';
+      selectGizmoKey(null);
       return;
     }
     const spec = object.orientation;
@@ -270,6 +318,7 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     );
     if (spec.keys.length === 0) keyList.append(element('li', 'No keys yet.', 'ml-note'));
     deleteButton.disabled = selectedFrame === null;
+    selectGizmoKey(selectedFrame === null ? null : { objectId: object.id, frame: selectedFrame });
     editor.show(spec.keys.find((k) => k.frame === selectedFrame) ?? null, scene.timeline.frames);
 
     if (!curvesFor || curvesFor.spec !== spec || curvesFor.frames !== scene.timeline.frames) {
@@ -311,12 +360,15 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     ctx.store.subscribe(() => render()),
     ctx.onSelection(() => render()),
     ctx.onFrame((frame) => renderFrame(frame)),
+    gizmo?.onChange(showGizmo) ?? (() => undefined),
   ];
   render();
 
   return {
     dispose() {
       for (const stop of unsubscribe) stop();
+      // The gizmo turns the panel's selected key: with the panel closed there is none.
+      selectGizmoKey(null);
       plots.dispose();
       root.remove();
     },

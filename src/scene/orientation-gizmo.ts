@@ -1,0 +1,231 @@
+/**
+ * The rotate gizmo of an orientation key: three.js's TransformControls in rotate mode, attached
+ * to a proxy placed where the object is at the key's frame on its path (the sim's evaluation, as
+ * the object layer draws it) and turned by the key's quaternion. Dragging a ring writes the
+ * proxy's rotation back into the key through the store, one undo step per drag; the panel's
+ * numbers, the slerp path pictures and the plots follow because they read the store. The orbit
+ * camera holds still while a ring is dragged. Mouse, touch and pen all work: TransformControls
+ * listens to pointer events, picks the ring under the press itself (a finger gives no hover
+ * first), and the canvas has `touch-action: none`.
+ *
+ * The TransformControls (ring geometry, pickers, materials) are built when a key is first shown,
+ * not with the view, so the default scene's first frame does not pay for them.
+ */
+import { Group, type Object3D } from 'three';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { dot, isFiniteQuaternion, negate, normalize } from '../core/rotation/quaternion';
+import { evaluateObject } from '../sim/evaluate';
+import type { Quaternion, Scene } from '../sim/scene';
+import type { SceneStore } from '../sim/store';
+import { fromThreeQuaternion, toThreeQuaternion, toVector3 } from './three-adapter';
+import type { Viewport } from './viewport';
+
+/** One orientation key of one object, named by the object's id and the key's frame. */
+export interface OrientationKeyRef {
+  readonly objectId: string;
+  readonly frame: number;
+}
+
+/** The rings' axes: the key's own body axes ('local'), or the world's x, y, z. */
+export type GizmoSpace = 'local' | 'world';
+
+export interface OrientationGizmoOptions {
+  /** The edit that sets key `frame` of object `objectId` to `q` (the same scene when no change). */
+  setKeyRotation(scene: Scene, objectId: string, frame: number, q: Quaternion): Scene;
+}
+
+export interface OrientationGizmo {
+  /** The key the gizmo turns (null: none selected, or its panel closed). */
+  selectKey(key: OrientationKeyRef | null): void;
+  /** The user's switch (R, Escape, the panel's checkbox); the gizmo shows when on and a key is selected. */
+  readonly enabled: boolean;
+  setEnabled(enabled: boolean): void;
+  readonly space: GizmoSpace;
+  setSpace(space: GizmoSpace): void;
+  /** Called when `enabled`, `space` or `visible` change; returns an unsubscribe. */
+  onChange(listener: () => void): () => void;
+  /** Shown in the view: enabled, and the selected key exists. */
+  readonly visible: boolean;
+  /** A ring is being dragged. */
+  readonly dragging: boolean;
+  /**
+   * Escape: a drag in progress snaps back to where it started (the key keeps its orientation from
+   * before the drag), and the gizmo is switched off. False when it was not shown (nothing to leave).
+   */
+  leave(): boolean;
+  /** The object the rings turn: at the key's position with the key's rotation (for tests). */
+  readonly proxy: Object3D;
+  /** The TransformControls, null until a key is first shown. */
+  readonly controls: TransformControls | null;
+  dispose(): void;
+}
+
+export const GIZMO_PROXY_NAME = 'orientation-gizmo-proxy';
+
+export function createOrientationGizmo(
+  viewport: Viewport,
+  store: SceneStore,
+  options: OrientationGizmoOptions,
+): OrientationGizmo {
+  const proxy = new Group();
+  proxy.name = GIZMO_PROXY_NAME;
+  proxy.visible = false;
+  viewport.root.add(proxy);
+
+  let controls: TransformControls | null = null;
+  let selected: OrientationKeyRef | null = null;
+  let enabled = true;
+  let space: GizmoSpace = 'local';
+  let visible = false;
+  /** The coalescing key of the drag in progress (one undo step), null between drags. */
+  let gesture: string | null = null;
+  let gestures = 0;
+  const listeners = new Set<() => void>();
+  const changed = (): void => {
+    for (const listener of listeners) listener();
+  };
+
+  /** The selected key and its object in `scene`, or null when either is gone. */
+  const resolve = (scene: Scene) => {
+    if (selected === null) return null;
+    const { objectId, frame } = selected;
+    const object = scene.objects.find((o) => o.id === objectId);
+    const key = object?.orientation.keys.find((k) => k.frame === frame);
+    return object && key ? { object, key } : null;
+  };
+
+  const endDrag = (): void => {
+    if (gesture === null) return;
+    gesture = null;
+    viewport.controls.enabled = true;
+    store.endGesture();
+  };
+
+  const writeRotation = (): void => {
+    const current = resolve(store.scene);
+    if (gesture === null || current === null) return;
+    const turned = fromThreeQuaternion(proxy.quaternion);
+    const unit = isFiniteQuaternion(turned) ? normalize(turned) : null;
+    if (unit === null) return;
+    // q and −q are one rotation: keep the sign of the key being replaced, so a drag does not
+    // flip the key to the other hemisphere of S³ (which the long-path toggle would then see).
+    const q = dot(unit, current.key.q) < 0 ? negate(unit) : unit;
+    const { objectId, frame } = selected!;
+    store.update((scene) => options.setKeyRotation(scene, objectId, frame, q), {
+      coalesce: gesture,
+    });
+  };
+
+  const create = (): TransformControls => {
+    const made = new TransformControls(viewport.camera, viewport.canvas);
+    made.setMode('rotate');
+    made.setSpace(space);
+    made.getHelper().name = 'orientation-gizmo';
+    viewport.root.add(made.getHelper());
+    made.addEventListener('change', () => viewport.requestRender());
+    made.addEventListener('dragging-changed', (event) => {
+      if (event.value) {
+        gestures += 1;
+        gesture = `orientation-gizmo-${gestures}`;
+        // The press was on a ring: the orbit camera must not turn with it.
+        viewport.controls.enabled = false;
+      } else {
+        endDrag();
+      }
+    });
+    made.addEventListener('objectChange', writeRotation);
+    return made;
+  };
+
+  /** Places the proxy on the selected key and shows or hides the rings. */
+  const sync = (): void => {
+    const current = enabled ? resolve(store.scene) : null;
+    const show = current !== null;
+    if (current !== null) {
+      const scene = store.scene;
+      toVector3(evaluateObject(scene, current.object, current.key.frame).position, proxy.position);
+      toThreeQuaternion(current.key.q, proxy.quaternion);
+      proxy.updateMatrixWorld();
+      controls ??= create();
+      if (controls.object !== proxy) controls.attach(proxy);
+      controls.enabled = true;
+    } else if (controls !== null) {
+      // Hidden mid-drag (the key deleted by undo, Escape): end the drag here, for a disabled
+      // TransformControls ignores the pointer-up that would have ended it.
+      if (controls.dragging) controls.dragging = false;
+      endDrag();
+      controls.detach();
+      controls.enabled = false;
+    }
+    proxy.visible = show;
+    if (show !== visible) {
+      visible = show;
+      changed();
+    }
+    viewport.requestRender();
+  };
+
+  const unsubscribe = store.subscribe(() => sync());
+
+  return {
+    selectKey(key) {
+      if (key?.objectId === selected?.objectId && key?.frame === selected?.frame) return;
+      selected = key === null ? null : { objectId: key.objectId, frame: key.frame };
+      sync();
+    },
+    get enabled() {
+      return enabled;
+    },
+    setEnabled(next) {
+      if (next === enabled) return;
+      enabled = next;
+      sync();
+      changed();
+    },
+    get space() {
+      return space;
+    },
+    setSpace(next) {
+      if (next === space) return;
+      space = next;
+      controls?.setSpace(next);
+      viewport.requestRender();
+      changed();
+    },
+    onChange(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
+    get visible() {
+      return visible;
+    },
+    get dragging() {
+      return gesture !== null;
+    },
+    leave() {
+      if (!visible) return false;
+      // reset() puts the proxy back where the drag began and reports it as an objectChange, which
+      // writes the starting rotation into the key within the same undo step.
+      if (controls?.dragging) controls.reset();
+      this.setEnabled(false);
+      return true;
+    },
+    proxy,
+    get controls() {
+      return controls;
+    },
+    dispose() {
+      unsubscribe();
+      listeners.clear();
+      if (controls !== null) {
+        if (controls.dragging) controls.dragging = false;
+        endDrag();
+        controls.detach();
+        viewport.root.remove(controls.getHelper());
+        controls.dispose();
+      }
+      viewport.root.remove(proxy);
+      viewport.requestRender();
+    },
+  };
+}

@@ -1,0 +1,325 @@
+// The rotate gizmo of orientation keys, on a real Viewport in Chromium: where the proxy sits and
+// how it is turned, what a drag writes into the key and how undo takes it back, the orbit camera
+// held still during a drag, the gizmo hidden when there is no key to turn, and the Orientation
+// panel telling it which key is selected.
+import { Quaternion as ThreeQuaternion, Vector3 } from 'three';
+import { afterEach, describe, expect, it } from 'vitest';
+import { fromAxisAngle } from '../../src/core/rotation/axis-angle';
+import { radians } from '../../src/core/units';
+import { createCurveSpec, createObject, createScene } from '../../src/sim/default-scene';
+import { evaluateObject } from '../../src/sim/evaluate';
+import type { OrientationSpec, Quaternion, Scene } from '../../src/sim/scene';
+import { SceneStore } from '../../src/sim/store';
+import { createOrientationGizmo, type OrientationGizmo } from '../../src/scene/orientation-gizmo';
+import { Viewport } from '../../src/scene/viewport';
+import type { AppContext, Panel } from '../../src/ui/context';
+import { removeKey, setKeyRotation, withOrientation } from '../../src/ui/panels/orientation-edit';
+import { mountOrientationPanel } from '../../src/ui/panels/orientation-panel';
+
+const KEY_0: Quaternion = [1, 0, 0, 0];
+/** 100° about a tilted axis: every component non-zero, so a w-first / w-last mix-up shows. */
+const KEY_60: Quaternion = fromAxisAngle([1, 2, -2], radians((100 * Math.PI) / 180));
+
+function testScene(): Scene {
+  const curve = createCurveSpec({
+    points: [
+      [-2, 0, 0],
+      [0, 1, 1],
+      [2, 0, -1],
+    ],
+  });
+  const orientation: OrientationSpec = {
+    mode: 'keys',
+    method: 'slerp',
+    longPath: false,
+    ghosts: false,
+    keys: [
+      { frame: 0, q: KEY_0 },
+      { frame: 60, q: KEY_60 },
+    ],
+  };
+  return createScene({
+    curves: [curve],
+    objects: [createObject(curve.id, { id: 'object-1', name: 'Arrow', orientation })],
+    timeline: { frames: 120, fps: 30, loop: false, frame: 0 },
+  });
+}
+
+const keyOf = (scene: Scene, frame: number): Quaternion =>
+  scene.objects[0]!.orientation.keys.find((k) => k.frame === frame)!.q;
+
+/** |q₁ · q₂| (three.js order on the left, [w, x, y, z] on the right): 1 for one rotation. */
+const alignment = (a: ThreeQuaternion, b: Quaternion): number =>
+  Math.abs(a.w * b[0] + a.x * b[1] + a.y * b[2] + a.z * b[3]);
+
+let viewport: Viewport | null = null;
+let gizmo: OrientationGizmo | null = null;
+let panel: Panel | null = null;
+afterEach(() => {
+  panel?.dispose();
+  gizmo?.dispose();
+  viewport?.dispose();
+  panel = gizmo = viewport = null;
+  document.body.replaceChildren();
+});
+
+function setup() {
+  const container = document.createElement('div');
+  container.style.cssText = 'width: 480px; height: 360px';
+  document.body.append(container);
+  viewport = new Viewport(container);
+  const store = new SceneStore(testScene());
+  gizmo = createOrientationGizmo(viewport, store, {
+    setKeyRotation: (scene, objectId, frame, q) =>
+      withOrientation(scene, objectId, (spec) => setKeyRotation(spec, frame, q)),
+  });
+  return { view: viewport, store, gizmo };
+}
+
+/** What TransformControls does on a ring drag: dragging on, the proxy turned (objectChange), off. */
+function drag(target: OrientationGizmo, turns: readonly ThreeQuaternion[]): void {
+  const controls = target.controls!;
+  controls.dragging = true;
+  for (const turn of turns) {
+    target.proxy.quaternion.copy(turn);
+    controls.dispatchEvent({ type: 'objectChange' });
+  }
+  controls.dragging = false;
+}
+
+describe('orientation gizmo', () => {
+  it('with no key selected is hidden and has not built its TransformControls yet', () => {
+    const { view, gizmo } = setup();
+    expect(gizmo.visible).toBe(false);
+    expect(gizmo.proxy.visible).toBe(false);
+    expect(gizmo.controls).toBeNull();
+    expect(view.root.getObjectByName('orientation-gizmo')).toBeUndefined();
+  });
+
+  it('sits at the object’s evaluated position at the key’s frame, turned by the key', () => {
+    const { view, store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
+    expect(gizmo.visible).toBe(true);
+    const controls = gizmo.controls!;
+    expect(controls.mode).toBe('rotate');
+    expect(controls.object).toBe(gizmo.proxy);
+    expect(view.root.getObjectByName('orientation-gizmo')?.visible).toBe(true);
+    const scene = store.scene;
+    const at = evaluateObject(scene, scene.objects[0]!, 60).position;
+    expect(gizmo.proxy.position.toArray()).toEqual([...at]);
+    // And not where the object is at the current frame 0: the key's own time on the path.
+    const start = evaluateObject(scene, scene.objects[0]!, 0).position;
+    expect(gizmo.proxy.position.distanceTo(new Vector3(...start))).toBeGreaterThan(1);
+    expect(alignment(gizmo.proxy.quaternion, KEY_60)).toBeCloseTo(1, 14);
+    const [w, x, y, z] = KEY_60;
+    for (const [mine, theirs] of [
+      [gizmo.proxy.quaternion.w, w],
+      [gizmo.proxy.quaternion.x, x],
+      [gizmo.proxy.quaternion.y, y],
+      [gizmo.proxy.quaternion.z, z],
+    ])
+      expect(mine).toBeCloseTo(theirs!, 14);
+    view.render();
+  });
+
+  it('follows the store: the key turned elsewhere (the panel’s numbers) turns the proxy', () => {
+    const { store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 0 });
+    const turned = fromAxisAngle([0, 0, 1], radians(0.7));
+    store.update((scene) =>
+      withOrientation(scene, 'object-1', (spec) => setKeyRotation(spec, 0, turned)),
+    );
+    expect(alignment(gizmo.proxy.quaternion, turned)).toBeCloseTo(1, 14);
+  });
+
+  it('a drag writes the turned rotation into the key, normalized and w first; one undo restores it', () => {
+    const { view, store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
+    const steps = [0.2, 0.5, 0.9].map((angle) =>
+      new ThreeQuaternion().setFromAxisAngle(new Vector3(0, 1, 0), angle),
+    );
+    // The last step as TransformControls might leave it: a hair off the unit sphere.
+    const last = steps[2]!.clone();
+    last.set(last.x * 1.001, last.y * 1.001, last.z * 1.001, last.w * 1.001);
+    const controls = gizmo.controls!;
+    controls.dragging = true;
+    expect(view.controls.enabled).toBe(false);
+    expect(gizmo.dragging).toBe(true);
+    for (const turn of [steps[0]!, steps[1]!, last]) {
+      gizmo.proxy.quaternion.copy(turn);
+      controls.dispatchEvent({ type: 'objectChange' });
+    }
+    controls.dragging = false;
+    expect(view.controls.enabled).toBe(true);
+    expect(gizmo.dragging).toBe(false);
+
+    const q = keyOf(store.scene, 60);
+    const half = 0.45;
+    expect(q[0]).toBeCloseTo(Math.cos(half), 15);
+    expect(q[1]).toBeCloseTo(0, 15);
+    expect(q[2]).toBeCloseTo(Math.sin(half), 15);
+    expect(q[3]).toBeCloseTo(0, 15);
+    expect(Math.hypot(...q)).toBeCloseTo(1, 15);
+    // The other key is untouched, and the whole drag is one undo step.
+    expect(keyOf(store.scene, 0)).toBe(KEY_0);
+    expect(store.undo()).toBe(true);
+    expect(keyOf(store.scene, 60)).toEqual(KEY_60);
+    expect(store.canUndo).toBe(false);
+    // Undo turns the proxy back too.
+    expect(alignment(gizmo.proxy.quaternion, KEY_60)).toBeCloseTo(1, 14);
+  });
+
+  it('keeps the sign of the key it replaces (q and −q are one rotation)', () => {
+    const { store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
+    const [w, x, y, z] = KEY_60;
+    const opposite = new ThreeQuaternion(-x, -y, -z, -w);
+    const a = new ThreeQuaternion().setFromAxisAngle(new Vector3(1, 0, 0), 0.01);
+    drag(gizmo, [opposite.clone().multiply(a)]);
+    const q = keyOf(store.scene, 60);
+    expect(q[0] * w + q[1] * x + q[2] * y + q[3] * z).toBeGreaterThan(0.99);
+  });
+
+  it('two drags are two undo steps', () => {
+    const { store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 0 });
+    const about = (angle: number) =>
+      new ThreeQuaternion().setFromAxisAngle(new Vector3(0, 0, 1), angle);
+    drag(gizmo, [about(0.1), about(0.2)]);
+    drag(gizmo, [about(0.3), about(0.4)]);
+    expect(keyOf(store.scene, 0)[3]).toBeCloseTo(Math.sin(0.2), 15);
+    store.undo();
+    expect(keyOf(store.scene, 0)[3]).toBeCloseTo(Math.sin(0.1), 15);
+    store.undo();
+    expect(keyOf(store.scene, 0)).toEqual(KEY_0);
+  });
+
+  it('Escape during a drag snaps the key back to where the drag began and hides the gizmo', () => {
+    const { view, store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
+    const controls = gizmo.controls!;
+    // TransformControls records where a drag starts on the press (internal fields, set here as
+    // its pointerDown would); reset() returns there.
+    const start = controls as unknown as Record<
+      '_quaternionStart' | '_positionStart' | '_scaleStart',
+      { copy(from: unknown): void }
+    >;
+    start._quaternionStart.copy(gizmo.proxy.quaternion);
+    start._positionStart.copy(gizmo.proxy.position);
+    start._scaleStart.copy(gizmo.proxy.scale);
+    controls.dragging = true;
+    gizmo.proxy.quaternion.setFromAxisAngle(new Vector3(0, 1, 0), 1);
+    controls.dispatchEvent({ type: 'objectChange' });
+    expect(alignment(new ThreeQuaternion(), keyOf(store.scene, 60))).toBeCloseTo(Math.cos(0.5), 12);
+    expect(gizmo.leave()).toBe(true);
+    expect(gizmo.enabled).toBe(false);
+    expect(gizmo.visible).toBe(false);
+    expect(controls.object).toBeUndefined();
+    expect(view.controls.enabled).toBe(true);
+    const q = keyOf(store.scene, 60);
+    for (let i = 0; i < 4; i++) expect(q[i]).toBeCloseTo(KEY_60[i]!, 14);
+    // Nothing left to leave: Escape goes on to the app's next meaning.
+    expect(gizmo.leave()).toBe(false);
+    gizmo.setEnabled(true);
+    expect(gizmo.visible).toBe(true);
+  });
+
+  it('hides when the key or its object is deleted, and shows again when the key comes back', () => {
+    const { store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
+    store.update((scene) => withOrientation(scene, 'object-1', (spec) => removeKey(spec, 60)));
+    expect(gizmo.visible).toBe(false);
+    expect(gizmo.controls!.enabled).toBe(false);
+    store.undo();
+    expect(gizmo.visible).toBe(true);
+    store.update((scene) => ({ ...scene, objects: [] }));
+    expect(gizmo.visible).toBe(false);
+    gizmo.selectKey(null);
+    store.undo();
+    expect(gizmo.visible).toBe(false);
+  });
+
+  it('switches between the key’s own axes and the world’s, and tells its listeners', () => {
+    const { gizmo } = setup();
+    const heard: string[] = [];
+    gizmo.onChange(() => heard.push(`${gizmo.enabled} ${gizmo.space}`));
+    gizmo.setSpace('world');
+    gizmo.selectKey({ objectId: 'object-1', frame: 0 });
+    expect(gizmo.controls!.space).toBe('world');
+    gizmo.setSpace('local');
+    expect(gizmo.controls!.space).toBe('local');
+    gizmo.setEnabled(false);
+    expect(heard).toEqual(['true world', 'true world', 'true local', 'false local', 'false local']);
+  });
+
+  it('dispose takes the rings and the proxy out of the view', () => {
+    const { view, gizmo: made } = setup();
+    made.selectKey({ objectId: 'object-1', frame: 0 });
+    made.dispose();
+    gizmo = null;
+    expect(view.root.getObjectByName('orientation-gizmo')).toBeUndefined();
+    expect(view.root.getObjectByName('orientation-gizmo-proxy')).toBeUndefined();
+  });
+});
+
+describe('orientation panel with the gizmo', () => {
+  function mountWithGizmo() {
+    const { store, gizmo } = setup();
+    const context: AppContext = {
+      store,
+      getFrame: () => 0,
+      setFrame: () => undefined,
+      onFrame: () => () => undefined,
+      getSelection: () => ({ curveId: null, objectId: null, pointIndex: null }),
+      onSelection: () => () => undefined,
+      notify: () => undefined,
+      orientationGizmo: gizmo,
+    };
+    const host = document.createElement('div');
+    document.body.append(host);
+    panel = mountOrientationPanel(host, context);
+    const keyButton = (frame: number): HTMLButtonElement =>
+      [...host.querySelectorAll<HTMLButtonElement>('.orientation-keys button')].find((b) =>
+        b.textContent?.startsWith(`frame ${frame}`),
+      )!;
+    const checkbox = [...host.querySelectorAll('label')]
+      .find((l) => l.textContent?.includes('Rotate gizmo in the 3D view'))!
+      .querySelector('input')!;
+    return { store, gizmo, host, keyButton, checkbox };
+  }
+
+  it('shows the gizmo on the key picked in the panel, and hides it when the panel closes', () => {
+    const { gizmo, keyButton } = mountWithGizmo();
+    expect(gizmo.visible).toBe(false);
+    keyButton(60).click();
+    expect(gizmo.visible).toBe(true);
+    expect(alignment(gizmo.proxy.quaternion, KEY_60)).toBeCloseTo(1, 14);
+    keyButton(0).click();
+    expect(alignment(gizmo.proxy.quaternion, KEY_0)).toBeCloseTo(1, 14);
+    panel!.dispose();
+    panel = null;
+    expect(gizmo.visible).toBe(false);
+  });
+
+  it('a drag updates the panel’s numeric fields', () => {
+    const { gizmo, host, keyButton } = mountWithGizmo();
+    keyButton(0).click();
+    drag(gizmo, [new ThreeQuaternion().setFromAxisAngle(new Vector3(0, 1, 0), Math.PI / 3)]);
+    const angle = host.querySelector<HTMLInputElement>('input[name="angle"]')!;
+    const axisY = host.querySelector<HTMLInputElement>('input[name="axis-y"]')!;
+    expect(Number(angle.value)).toBeCloseTo(60, 3);
+    expect(Number(axisY.value)).toBeCloseTo(1, 4);
+  });
+
+  it('its checkbox is the gizmo’s switch, both ways', () => {
+    const { gizmo, keyButton, checkbox } = mountWithGizmo();
+    keyButton(60).click();
+    expect(checkbox.checked).toBe(true);
+    checkbox.click();
+    expect(gizmo.enabled).toBe(false);
+    expect(gizmo.visible).toBe(false);
+    gizmo.setEnabled(true);
+    expect(checkbox.checked).toBe(true);
+    expect(gizmo.visible).toBe(true);
+  });
+});
