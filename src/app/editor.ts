@@ -4,6 +4,13 @@
  * work plane (with Shift, on the plane facing the camera, to move it in depth). Press elsewhere:
  * the orbit camera takes over. In draw mode a click (a press that did not move) on the work plane
  * appends a point to the active curve. A whole drag is one undo step (coalesced in the store).
+ *
+ * A Hermite curve's tangent handles (at P + T/3, see curve-layer.ts) drag the same way: the tip
+ * moves on the plane through it (Shift: facing the camera) and the tangent becomes 3(tip − P).
+ * The first change writes the derived tangents into the spec (setTangent materializes them), so
+ * only the dragged one moves, within the same undo step. Point handles win over tangent handles
+ * when both are under the pointer: a tangent can be shortened to nothing, its point cannot be
+ * hidden behind it.
  */
 import { Plane, Vector2 } from 'three';
 import type { Vec3 } from '../core/vector';
@@ -11,6 +18,7 @@ import { createCurveSpec, createObject } from '../sim/default-scene';
 import { SCENE_LIMITS } from '../sim/schema';
 import type { Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
+import { tangentHandlesOf } from '../scene/curve-layer';
 import type { Viewport } from '../scene/viewport';
 import {
   cameraFacingPlane,
@@ -19,7 +27,7 @@ import {
   workPlaneThrough,
 } from '../scene/work-plane';
 import type { EditorState } from '../ui/editor-state';
-import { appendPoint, movePoint } from '../ui/scene-edits';
+import { appendPoint, movePoint, setTangent } from '../ui/scene-edits';
 import { activeCurveId } from '../ui/toolbar';
 
 /** A press that moves less than this (CSS pixels) is a click, not an orbit or a drag. */
@@ -27,12 +35,20 @@ const CLICK_SLOP_PIXELS = 5;
 /** Pick radius by pointer kind: a fingertip needs a bigger target than a mouse. */
 const PICK_RADIUS: Record<string, number> = { mouse: 10, pen: 14, touch: 24 };
 
+/** What a press grabbed: point `index` of a curve, or the tangent handle of that point. */
+export interface HandlePick {
+  readonly curveId: string;
+  readonly index: number;
+  readonly kind: 'point' | 'tangent';
+}
+
 interface Drag {
   readonly pointerId: number;
   readonly curveId: string;
   readonly index: number;
+  readonly kind: 'point' | 'tangent';
   readonly plane: Plane;
-  /** Point minus where the pointer ray first met the plane, so the point does not jump. */
+  /** Handle minus where the pointer ray first met the plane, so the handle does not jump. */
   readonly offset: Vec3;
   readonly key: string;
   moved: boolean;
@@ -91,7 +107,7 @@ export function attachEditor(
   let press: { pointerId: number; x: number; y: number } | null = null;
   let gestures = 0;
 
-  const pickHandle = (event: PointerEvent): { curveId: string; index: number } | null => {
+  const pickHandle = (event: PointerEvent): HandlePick | null => {
     viewport.pointerToNdc(event.clientX, event.clientY, ndc);
     const rect = canvas.getBoundingClientRect();
     const radius = PICK_RADIUS[event.pointerType] ?? PICK_RADIUS.mouse!;
@@ -102,9 +118,24 @@ export function attachEditor(
     );
     for (const curve of ordered) {
       const index = nearestPointOnScreen(curve.points, viewport.camera, ndc, rect, radius);
-      if (index !== null) return { curveId: curve.id, index };
+      if (index !== null) return { curveId: curve.id, index, kind: 'point' };
+    }
+    // No point under the pointer: a tangent handle of a Hermite curve (the active curve first).
+    for (const curve of ordered) {
+      const tips = tangentHandlesOf(curve);
+      const index = nearestPointOnScreen(tips, viewport.camera, ndc, rect, radius);
+      if (index !== null) return { curveId: curve.id, index, kind: 'tangent' };
     }
     return null;
+  };
+
+  /** Where the grabbed handle is now: the point, or its tangent handle P + T/3. */
+  const handlePosition = (pick: HandlePick): Vec3 | null => {
+    const curve = store.scene.curves.find((c) => c.id === pick.curveId);
+    if (curve === undefined) return null;
+    const position =
+      pick.kind === 'point' ? curve.points[pick.index] : tangentHandlesOf(curve)[pick.index];
+    return position ?? null;
   };
 
   const selectedPoint = (): Vec3 | null => {
@@ -120,12 +151,14 @@ export function attachEditor(
       press = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
       return;
     }
-    // Keep the orbit controls from seeing this press: it is a drag of the point.
+    const point = handlePosition(handle);
+    if (point === null) return;
+    // Keep the orbit controls from seeing this press: it is a drag of the handle.
     viewport.controls.enabled = false;
     event.stopPropagation();
     event.preventDefault();
+    // A tangent belongs to its point: grabbing it selects the point (the inspector shows both).
     editor.select({ curveId: handle.curveId, pointIndex: handle.index });
-    const point = store.scene.curves.find((c) => c.id === handle.curveId)!.points[handle.index]!;
     const plane = event.shiftKey
       ? cameraFacingPlane(viewport.camera, point)
       : workPlaneThrough(store.scene.view.workPlane, point);
@@ -136,6 +169,7 @@ export function attachEditor(
       pointerId: event.pointerId,
       curveId: handle.curveId,
       index: handle.index,
+      kind: handle.kind,
       plane,
       offset: hit ? [point[0] - hit[0], point[1] - hit[1], point[2] - hit[2]] : [0, 0, 0],
       key: `drag-${gestures}`,
@@ -152,6 +186,19 @@ export function attachEditor(
     const point: Vec3 = [hit[0] + drag.offset[0], hit[1] + drag.offset[1], hit[2] + drag.offset[2]];
     if (point.some((c) => Math.abs(c) > SCENE_LIMITS.coordinate)) return;
     const { curveId, index, key } = drag;
+    if (drag.kind === 'tangent') {
+      const base = store.scene.curves.find((c) => c.id === curveId)?.points[index];
+      if (base === undefined) return;
+      const tangent: Vec3 = [
+        3 * (point[0] - base[0]),
+        3 * (point[1] - base[1]),
+        3 * (point[2] - base[2]),
+      ];
+      if (tangent.some((c) => Math.abs(c) > SCENE_LIMITS.coordinate)) return;
+      drag.moved = true;
+      store.update((scene) => setTangent(scene, curveId, index, tangent), { coalesce: key });
+      return;
+    }
     drag.moved = true;
     store.update((scene) => movePoint(scene, curveId, index, point), { coalesce: key });
   };
