@@ -173,3 +173,162 @@ describe('orientation keys in the app', () => {
     expect(uncaughtErrors(page)).toEqual([]);
   });
 });
+
+/** The gizmo as the page has it now: shown, its proxy's rotation [w, x, y, z], the orbit switch. */
+function gizmoState(target: Page) {
+  return target.evaluate(() => {
+    const lab = (window as unknown as LabWindow).__motionLab;
+    const gizmo = lab.orientationGizmo();
+    const q = gizmo?.proxy.quaternion;
+    return {
+      built: lab.viewport.root.getObjectByName('orientation-gizmo') !== undefined,
+      visible: gizmo?.visible ?? false,
+      proxy: q ? [q.w, q.x, q.y, q.z] : null,
+      orbitEnabled: lab.viewport.controls.enabled,
+    };
+  });
+}
+
+/**
+ * A point of the page on the gizmo's ring about `axis`, found with the gizmo's own picking
+ * (TransformControls.pointerHover) on a circle of screen points around its centre: the lowest
+ * one on screen, the front of the ring, where a sideways drag turns it.
+ */
+function ringPoint(target: Page, axis: 'X' | 'Y' | 'Z'): Promise<{ x: number; y: number }> {
+  return target.evaluate((wanted) => {
+    const lab = (window as unknown as LabWindow).__motionLab;
+    const controls = lab.orientationGizmo()!.controls!;
+    lab.viewport.render();
+    const rect = lab.viewport.canvas.getBoundingClientRect();
+    const p = lab.orientationGizmo()!.proxy.position;
+    const centre = lab.screenPosition([p.x, p.y, p.z]);
+    let best: { x: number; y: number } | null = null;
+    for (let radius = 6; radius < 300; radius += 2) {
+      for (let degrees = 0; degrees < 360; degrees += 4) {
+        const x = centre.x + radius * Math.cos((degrees * Math.PI) / 180);
+        const y = centre.y + radius * Math.sin((degrees * Math.PI) / 180);
+        const pointer = {
+          x: ((x - rect.left) / rect.width) * 2 - 1,
+          y: -((y - rect.top) / rect.height) * 2 + 1,
+          button: 0,
+        } as unknown as PointerEvent;
+        controls.pointerHover(pointer);
+        if (controls.axis === wanted && (best === null || y > best.y)) best = { x, y };
+      }
+    }
+    controls.axis = null;
+    if (best === null) throw new Error(`no ${wanted} ring on screen`);
+    return best;
+  }, axis);
+}
+
+/** Opens the Orientation tab at frame 0 and keys the identity there: the key is then selected. */
+async function keyIdentityAtStart(target: Page): Promise<void> {
+  await target.getByRole('tab', { name: 'Orientation' }).click();
+  await pauseAt(target, 0);
+  await target.getByRole('button', { name: 'Add key at current frame' }).click();
+  for (const [i, name] of ['x', 'y', 'z'].entries())
+    await target.getByLabel(`Axis ${name}`, { exact: true }).fill(String([0, 1, 0][i]));
+  await target.getByLabel('Angle (degrees)', { exact: true }).fill('0');
+  await target.getByRole('button', { name: 'Set axis–angle' }).click();
+  await expect
+    .poll(async () => (await sceneOf(target)).objects[0]!.orientation.keys[0]?.q)
+    .toEqual([1, 0, 0, 0]);
+  await expect.poll(async () => (await gizmoState(target)).visible, { timeout: 30_000 }).toBe(true);
+}
+
+/** Checks the key after a drag about Y: a turn of more than 5° about y, unit, and the proxy's. */
+async function expectTurnedAboutY(target: Page): Promise<void> {
+  const q = (await sceneOf(target)).objects[0]!.orientation.keys[0]!.q;
+  expect(Math.hypot(...q)).toBeCloseTo(1, 14);
+  expect(q[1]).toBeCloseTo(0, 12);
+  expect(q[3]).toBeCloseTo(0, 12);
+  expect(Math.abs(2 * Math.atan2(q[2], q[0]))).toBeGreaterThan((5 * Math.PI) / 180);
+  const proxy = (await gizmoState(target)).proxy!;
+  expect(Math.abs(proxy.reduce((sum, c, i) => sum + c * q[i]!, 0))).toBeCloseTo(1, 12);
+}
+
+describe('the rotate gizmo of an orientation key', () => {
+  it('is built only once a key is selected, and a mouse drag on a ring turns the key (one undo step)', async () => {
+    const fresh = await openApp(browser, '', { width: 1280, height: 860 });
+    try {
+      // The first frame did not wait for it: nothing of the gizmo exists before a key is selected.
+      expect((await gizmoState(fresh)).built).toBe(false);
+      await keyIdentityAtStart(fresh);
+      expect((await gizmoState(fresh)).built).toBe(true);
+      const camera = await fresh.evaluate(() =>
+        (window as unknown as LabWindow).__motionLab.viewport.cameraView(),
+      );
+
+      const start = await ringPoint(fresh, 'Y');
+      await fresh.mouse.move(start.x, start.y);
+      await fresh.mouse.down();
+      await fresh.mouse.move(start.x + 40, start.y, { steps: 4 });
+      // The orbit camera holds still while the ring is dragged.
+      expect((await gizmoState(fresh)).orbitEnabled).toBe(false);
+      await fresh.mouse.move(start.x + 90, start.y, { steps: 4 });
+      await fresh.mouse.up();
+      expect((await gizmoState(fresh)).orbitEnabled).toBe(true);
+      await expectTurnedAboutY(fresh);
+      expect(
+        await fresh.evaluate(() =>
+          (window as unknown as LabWindow).__motionLab.viewport.cameraView(),
+        ),
+      ).toEqual(camera);
+      // The panel's numbers follow: the axis is y, the angle the key's.
+      await expect
+        .poll(() => fresh.getByLabel('Axis y', { exact: true }).inputValue())
+        .toMatch(/^-?1$/);
+
+      // One undo takes the whole drag back.
+      await fresh.keyboard.press('Control+z');
+      await expect
+        .poll(async () => (await sceneOf(fresh)).objects[0]!.orientation.keys[0]!.q)
+        .toEqual([1, 0, 0, 0]);
+      const proxy = (await gizmoState(fresh)).proxy!;
+      expect(Math.abs(proxy[0]!)).toBeCloseTo(1, 14);
+
+      // R hides and shows it; Escape leaves it.
+      await fresh.keyboard.press('r');
+      expect((await gizmoState(fresh)).visible).toBe(false);
+      await fresh.keyboard.press('r');
+      expect((await gizmoState(fresh)).visible).toBe(true);
+      await fresh.keyboard.press('Escape');
+      expect((await gizmoState(fresh)).visible).toBe(false);
+      await fresh.keyboard.press('r');
+      // Another tab closes the Orientation panel: no key is selected, the gizmo goes.
+      await fresh.getByRole('tab', { name: 'Speed' }).click();
+      expect((await gizmoState(fresh)).visible).toBe(false);
+      expect(uncaughtErrors(fresh)).toEqual([]);
+    } finally {
+      await fresh.close();
+    }
+  });
+
+  it('a finger drags a ring too (touch pointer events)', async () => {
+    const context = await browser.newContext({
+      viewport: { width: 1280, height: 860 },
+      hasTouch: true,
+    });
+    const touch = await context.newPage();
+    try {
+      await touch.goto(page.url().split('#')[0]!);
+      await touch.waitForFunction(
+        () => ((window as unknown as Partial<LabWindow>).__motionLab?.frames ?? 0) > 0,
+      );
+      await keyIdentityAtStart(touch);
+      const start = await ringPoint(touch, 'Y');
+      const cdp = await context.newCDPSession(touch);
+      const at = (dx: number) => [{ x: start.x + dx, y: start.y }];
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+      for (let dx = 10; dx <= 90; dx += 10)
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(dx) });
+      expect((await gizmoState(touch)).orbitEnabled).toBe(false);
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      await expect.poll(async () => (await gizmoState(touch)).orbitEnabled).toBe(true);
+      await expectTurnedAboutY(touch);
+    } finally {
+      await context.close();
+    }
+  });
+});

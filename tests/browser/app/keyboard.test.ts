@@ -29,6 +29,9 @@ describe('shortcutFor', () => {
     expect(shortcutFor(key('d'))).toBe('toggleDrawMode');
     expect(shortcutFor(key('n'))).toBe('newCurve');
     expect(shortcutFor(key('Escape'))).toBe('escape');
+    expect(shortcutFor(key('r'))).toBe('toggleRotateGizmo');
+    expect(shortcutFor(key('R'))).toBe('toggleRotateGizmo');
+    expect(shortcutFor(key('r', { ctrlKey: true }))).toBeNull();
     expect(shortcutFor(key('q'))).toBeNull();
     expect(shortcutFor(key('c', { ctrlKey: true }))).toBeNull();
   });
