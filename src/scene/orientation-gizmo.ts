@@ -8,15 +8,27 @@
  * listens to pointer events, picks the ring under the press itself (a finger gives no hover
  * first), and the canvas has `touch-action: none`.
  *
+ * Inside the rings a translucent copy of the object shows the key's pose, at the object's size on
+ * screen: the object itself is elsewhere on its path unless the current frame is the key's.
+ *
  * The TransformControls (ring geometry, pickers, materials) are built when a key is first shown,
  * not with the view, so the default scene's first frame does not pay for them.
  */
-import { Group, type Object3D } from 'three';
+import {
+  DoubleSide,
+  Group,
+  Mesh,
+  MeshLambertMaterial,
+  type BufferGeometry,
+  type Object3D,
+} from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { dot, isFiniteQuaternion, negate, normalize } from '../core/rotation/quaternion';
 import { evaluateObject } from '../sim/evaluate';
-import type { Quaternion, Scene } from '../sim/scene';
+import type { ObjectShape, Quaternion, Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
+import { shapeGeometry } from './object-shapes';
+import { screenUnit } from './screen-scale';
 import { fromThreeQuaternion, toThreeQuaternion, toVector3 } from './three-adapter';
 import type { Viewport } from './viewport';
 
@@ -61,6 +73,12 @@ export interface OrientationGizmo {
 }
 
 export const GIZMO_PROXY_NAME = 'orientation-gizmo-proxy';
+export const GIZMO_POSE_NAME = 'orientation-gizmo-pose';
+
+/** The key pose's copy of the object: see-through, so the rings and the path behind it read. */
+const POSE_OPACITY = 0.45;
+/** The moving objects' length in screen units (the object layer's OBJECT_SIZE). */
+const POSE_SIZE = 8;
 
 export function createOrientationGizmo(
   viewport: Viewport,
@@ -71,6 +89,24 @@ export function createOrientationGizmo(
   proxy.name = GIZMO_PROXY_NAME;
   proxy.visible = false;
   viewport.root.add(proxy);
+  const geometries = new Map<ObjectShape, BufferGeometry>();
+  const poseMaterial = new MeshLambertMaterial({
+    transparent: true,
+    opacity: POSE_OPACITY,
+    depthWrite: false,
+    side: DoubleSide,
+  });
+  const pose = new Mesh(undefined, poseMaterial);
+  pose.name = GIZMO_POSE_NAME;
+  pose.frustumCulled = false;
+  // Sized like the moving objects, a fixed number of screen units, for the camera of this draw.
+  pose.onBeforeRender = (_renderer, _scene, camera) => {
+    const size = screenUnit(camera as typeof viewport.camera, viewport.controls.target) * POSE_SIZE;
+    if (pose.scale.x === size) return;
+    pose.scale.setScalar(size);
+    pose.updateMatrixWorld();
+  };
+  proxy.add(pose);
 
   let controls: TransformControls | null = null;
   let selected: OrientationKeyRef | null = null;
@@ -145,6 +181,14 @@ export function createOrientationGizmo(
       const scene = store.scene;
       toVector3(evaluateObject(scene, current.object, current.key.frame).position, proxy.position);
       toThreeQuaternion(current.key.q, proxy.quaternion);
+      const { shape, color } = current.object;
+      let geometry = geometries.get(shape);
+      if (geometry === undefined) {
+        geometry = shapeGeometry(shape);
+        geometries.set(shape, geometry);
+      }
+      pose.geometry = geometry;
+      poseMaterial.color.set(color);
       proxy.updateMatrixWorld();
       controls ??= create();
       if (controls.object !== proxy) controls.attach(proxy);
@@ -225,6 +269,8 @@ export function createOrientationGizmo(
         controls.dispose();
       }
       viewport.root.remove(proxy);
+      for (const geometry of geometries.values()) geometry.dispose();
+      poseMaterial.dispose();
       viewport.requestRender();
     },
   };

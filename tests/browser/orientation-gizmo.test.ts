@@ -2,7 +2,14 @@
 // how it is turned, what a drag writes into the key and how undo takes it back, the orbit camera
 // held still during a drag, the gizmo hidden when there is no key to turn, and the Orientation
 // panel telling it which key is selected.
-import { Quaternion as ThreeQuaternion, Vector3 } from 'three';
+import {
+  Color,
+  Quaternion as ThreeQuaternion,
+  Vector3,
+  type BufferGeometry,
+  type Mesh,
+  type MeshLambertMaterial,
+} from 'three';
 import { afterEach, describe, expect, it } from 'vitest';
 import { fromAxisAngle } from '../../src/core/rotation/axis-angle';
 import { radians } from '../../src/core/units';
@@ -10,7 +17,12 @@ import { createCurveSpec, createObject, createScene } from '../../src/sim/defaul
 import { evaluateObject } from '../../src/sim/evaluate';
 import type { OrientationSpec, Quaternion, Scene } from '../../src/sim/scene';
 import { SceneStore } from '../../src/sim/store';
-import { createOrientationGizmo, type OrientationGizmo } from '../../src/scene/orientation-gizmo';
+import {
+  createOrientationGizmo,
+  GIZMO_POSE_NAME,
+  type OrientationGizmo,
+} from '../../src/scene/orientation-gizmo';
+import { screenUnit } from '../../src/scene/screen-scale';
 import { Viewport } from '../../src/scene/viewport';
 import type { AppContext, Panel } from '../../src/ui/context';
 import { removeKey, setKeyRotation, withOrientation } from '../../src/ui/panels/orientation-edit';
@@ -119,7 +131,27 @@ describe('orientation gizmo', () => {
       [gizmo.proxy.quaternion.z, z],
     ])
       expect(mine).toBeCloseTo(theirs!, 14);
+  });
+
+  it('shows the key’s pose inside the rings: the object’s colour, at its size on screen', () => {
+    const { view, store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 60 });
     view.render();
+    const pose = gizmo.proxy.getObjectByName(GIZMO_POSE_NAME) as Mesh<
+      BufferGeometry,
+      MeshLambertMaterial
+    >;
+    expect(pose.material.color.getHexString()).toBe(
+      new Color(store.scene.objects[0]!.color).getHexString(),
+    );
+    expect(pose.material.opacity).toBeLessThan(1);
+    expect(pose.geometry.getAttribute('position').count).toBeGreaterThan(0);
+    // Eight screen units, the moving objects' size, for the camera of the last draw.
+    expect(pose.scale.x).toBeCloseTo(screenUnit(view.camera, view.controls.target) * 8, 12);
+    // The world pose is the key's position and rotation.
+    const world = new ThreeQuaternion();
+    pose.getWorldQuaternion(world);
+    expect(alignment(world, KEY_60)).toBeCloseTo(1, 14);
   });
 
   it('follows the store: the key turned elsewhere (the panel’s numbers) turns the proxy', () => {
