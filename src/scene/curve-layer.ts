@@ -82,8 +82,8 @@ export interface CurveLayer extends CameraAwareLayer {
   /** The drawn samples of a curve's line, x y z per sample (for tests). */
   linePositions(curveId: string): Float32Array;
   /**
-   * Which handle instance `instance` of the mesh 'tangent handles' is (for tests and picking
-   * checks): the curve and point whose tangent it shows, or null past the drawn count.
+   * Which curve and point instance `instance` of the mesh 'tangent handles' shows, as of the
+   * last render (for tests and checks), or null past the drawn count.
    */
   tangentHandleAt(instance: number): { curveId: string; pointIndex: number } | null;
 }
