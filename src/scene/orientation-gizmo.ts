@@ -4,9 +4,14 @@
  * the object layer draws it) and turned by the key's quaternion. Dragging a ring writes the
  * proxy's rotation back into the key through the store, one undo step per drag; the panel's
  * numbers, the slerp path pictures and the plots follow because they read the store. The orbit
- * camera holds still while a ring is dragged. Mouse, touch and pen all work: TransformControls
- * listens to pointer events, picks the ring under the press itself (a finger gives no hover
- * first), and the canvas has `touch-action: none`.
+ * camera holds still while a ring is dragged. Mouse, touch and pen all work: the rings are picked
+ * under the press itself (a finger gives no hover first), and the canvas has `touch-action: none`.
+ *
+ * A press on a ring is the gizmo's alone. The gizmo sits on the object's path, often right on a
+ * curve's control point, and the point editor and the orbit camera both take presses on the
+ * canvas: a capture listener on the window (which hears a press before anything on the page)
+ * asks TransformControls whether a ring is under the pointer and, if so, keeps the press from
+ * the others and drives the drag through TransformControls' pointer methods.
  *
  * Inside the rings a translucent copy of the object shows the key's pose, at the object's size on
  * screen: the object itself is elsewhere on its path unless the current frame is the key's.
@@ -19,6 +24,7 @@ import {
   Group,
   Mesh,
   MeshLambertMaterial,
+  Vector2,
   type BufferGeometry,
   type Object3D,
 } from 'three';
@@ -109,6 +115,7 @@ export function createOrientationGizmo(
   proxy.add(pose);
 
   let controls: TransformControls | null = null;
+  const ndc = new Vector2();
   let selected: OrientationKeyRef | null = null;
   let enabled = true;
   let space: GizmoSpace = 'local';
@@ -151,6 +158,47 @@ export function createOrientationGizmo(
       coalesce: gesture,
     });
   };
+
+  /** The pointer in normalized device coordinates, as TransformControls' own handlers pass it. */
+  const pointerOf = (event: PointerEvent): PointerEvent => {
+    const at = viewport.pointerToNdc(event.clientX, event.clientY, ndc);
+    return { x: at.x, y: at.y, button: event.button } as unknown as PointerEvent;
+  };
+  /** The pointer dragging a ring, null between drags. */
+  let pressId: number | null = null;
+
+  const onPressFirst = (event: PointerEvent): void => {
+    if (!visible || controls === null || pressId !== null) return;
+    if (event.target !== viewport.canvas || event.button !== 0) return;
+    const pointer = pointerOf(event);
+    controls.pointerHover(pointer);
+    if (controls.axis === null) return;
+    event.stopPropagation();
+    event.preventDefault();
+    pressId = event.pointerId;
+    try {
+      viewport.canvas.setPointerCapture(event.pointerId);
+    } catch {
+      // A synthetic pointer (a script, an assistive tool) cannot be captured; the drag still works
+      // while it stays over the canvas.
+    }
+    controls.pointerDown(pointer);
+  };
+  const onMove = (event: PointerEvent): void => {
+    if (event.pointerId !== pressId || controls === null) return;
+    controls.pointerMove(pointerOf(event));
+  };
+  const onRelease = (event: PointerEvent): void => {
+    if (event.pointerId !== pressId || controls === null) return;
+    pressId = null;
+    if (viewport.canvas.hasPointerCapture(event.pointerId))
+      viewport.canvas.releasePointerCapture(event.pointerId);
+    controls.pointerUp(event.type === 'pointercancel' ? null : pointerOf(event));
+  };
+  window.addEventListener('pointerdown', onPressFirst, { capture: true });
+  viewport.canvas.addEventListener('pointermove', onMove);
+  viewport.canvas.addEventListener('pointerup', onRelease);
+  viewport.canvas.addEventListener('pointercancel', onRelease);
 
   const create = (): TransformControls => {
     const made = new TransformControls(viewport.camera, viewport.canvas);
@@ -197,6 +245,7 @@ export function createOrientationGizmo(
       // Hidden mid-drag (the key deleted by undo, Escape): end the drag here, for a disabled
       // TransformControls ignores the pointer-up that would have ended it.
       if (controls.dragging) controls.dragging = false;
+      pressId = null;
       endDrag();
       controls.detach();
       controls.enabled = false;
@@ -260,6 +309,10 @@ export function createOrientationGizmo(
     },
     dispose() {
       unsubscribe();
+      window.removeEventListener('pointerdown', onPressFirst, { capture: true });
+      viewport.canvas.removeEventListener('pointermove', onMove);
+      viewport.canvas.removeEventListener('pointerup', onRelease);
+      viewport.canvas.removeEventListener('pointercancel', onRelease);
       listeners.clear();
       if (controls !== null) {
         if (controls.dragging) controls.dragging = false;

@@ -5,6 +5,7 @@
 import {
   Color,
   Quaternion as ThreeQuaternion,
+  Vector2,
   Vector3,
   type BufferGeometry,
   type Mesh,
@@ -199,6 +200,78 @@ describe('orientation gizmo', () => {
     expect(store.canUndo).toBe(false);
     // Undo turns the proxy back too.
     expect(alignment(gizmo.proxy.quaternion, KEY_60)).toBeCloseTo(1, 14);
+  });
+
+  it('a press on a ring is the gizmo’s alone: the point editor and the orbit camera never see it', () => {
+    const { view, store, gizmo } = setup();
+    gizmo.selectKey({ objectId: 'object-1', frame: 0 });
+    view.render();
+    const controls = gizmo.controls!;
+    // A screen point on the y ring, found with the gizmo's own picking.
+    const rect = view.canvas.getBoundingClientRect();
+    const centre = gizmo.proxy.position.clone().project(view.camera);
+    let ring: { x: number; y: number } | null = null;
+    for (let radius = 4; radius < 200 && ring === null; radius += 2) {
+      for (let degrees = 90; degrees < 450 && ring === null; degrees += 5) {
+        const x =
+          rect.left +
+          ((centre.x + 1) / 2) * rect.width +
+          radius * Math.cos((degrees * Math.PI) / 180);
+        const y =
+          rect.top +
+          ((1 - centre.y) / 2) * rect.height +
+          radius * Math.sin((degrees * Math.PI) / 180);
+        const ndc = view.pointerToNdc(x, y, new Vector2());
+        controls.pointerHover({ x: ndc.x, y: ndc.y, button: 0 } as unknown as PointerEvent);
+        if (controls.axis === 'Y') ring = { x, y };
+      }
+    }
+    expect(ring).not.toBeNull();
+    const editorPresses: PointerEvent[] = [];
+    view.canvas.parentElement!.addEventListener('pointerdown', (e) => editorPresses.push(e), {
+      capture: true,
+    });
+    let orbitStarts = 0;
+    view.controls.addEventListener('start', () => (orbitStarts += 1));
+    const fire = (type: string, dx: number) =>
+      view.canvas.dispatchEvent(
+        new PointerEvent(type, {
+          bubbles: true,
+          cancelable: true,
+          pointerId: 1,
+          pointerType: 'mouse',
+          // As a browser sends them: a move changes no button (-1).
+          button: type === 'pointermove' ? -1 : 0,
+          buttons: type === 'pointerup' ? 0 : 1,
+          clientX: ring!.x + dx,
+          clientY: ring!.y,
+        }),
+      );
+    fire('pointerdown', 0);
+    expect(gizmo.dragging).toBe(true);
+    expect(view.controls.enabled).toBe(false);
+    for (const dx of [10, 20, 30, 40]) fire('pointermove', dx);
+    fire('pointerup', 40);
+    expect(gizmo.dragging).toBe(false);
+    expect(view.controls.enabled).toBe(true);
+    expect(editorPresses).toEqual([]);
+    expect(orbitStarts).toBe(0);
+    // Turned about y (the key was the identity, so its own axes are the world's).
+    const q = keyOf(store.scene, 0);
+    expect(Math.abs(q[2])).toBeGreaterThan(0.01);
+    expect(q[1]).toBeCloseTo(0, 12);
+    expect(q[3]).toBeCloseTo(0, 12);
+    // A press away from the rings still reaches the editor.
+    view.canvas.dispatchEvent(
+      new PointerEvent('pointerdown', {
+        bubbles: true,
+        pointerId: 1,
+        button: 0,
+        clientX: rect.left + 2,
+        clientY: rect.top + 2,
+      }),
+    );
+    expect(editorPresses.length).toBe(1);
   });
 
   it('keeps the sign of the key it replaces (q and −q are one rotation)', () => {
