@@ -150,8 +150,8 @@ export function createOrientationGizmo(
     const turned = fromThreeQuaternion(proxy.quaternion);
     const unit = isFiniteQuaternion(turned) ? normalize(turned) : null;
     if (unit === null) return;
-    // q and −q are one rotation: keep the sign of the key being replaced, so a drag does not
-    // flip the key to the other hemisphere of S³ (which the long-path toggle would then see).
+    // q and −q are one rotation: keep the sign of the key being replaced, so the stored numbers
+    // (the panel's axis–angle, the link) change as little as the drag did, never by a sign flip.
     const q = dot(unit, current.key.q) < 0 ? negate(unit) : unit;
     const { objectId, frame } = selected!;
     store.update((scene) => options.setKeyRotation(scene, objectId, frame, q), {
