@@ -12,6 +12,7 @@ import {
   differingPixels,
   launch,
   openApp,
+  pauseAt,
   sceneOf,
   screenPosition,
   uncaughtErrors,
@@ -24,7 +25,9 @@ let page: Page;
 beforeAll(async () => {
   browser = await launch();
   page = await openApp(browser, '', { width: 1100, height: 720 });
-  await page.evaluate(() => (window as unknown as LabWindow).__motionLab.playback.pause());
+  // Hold the animation still at frame 0, and let the paused frame reach the scene before any
+  // test takes its "before" picture (it is written a moment after the pause).
+  await pauseAt(page, 0);
 });
 afterAll(async () => {
   await browser?.close();
@@ -101,7 +104,8 @@ describe('Hermite tangents', () => {
 
   it('drags a tangent towards the camera with Shift (it leaves the work plane)', async () => {
     const curve = await curveOf();
-    const start = await screenPosition(page, tip(curve.points[3]!, derivedTangents(curve)[3]!));
+    const tangents = curve.tangents.length > 0 ? curve.tangents : derivedTangents(curve);
+    const start = await screenPosition(page, tip(curve.points[3]!, tangents[3]!));
     await drag(start, { x: 0, y: -50 }, true);
     const after = await curveOf();
     expect(after.points).toEqual(curve.points);
@@ -109,7 +113,7 @@ describe('Hermite tangents', () => {
     const end = await screenPosition(page, tip(after.points[3]!, after.tangents[3]!));
     expect(Math.abs(end.x - start.x)).toBeLessThan(1.5);
     expect(Math.abs(end.y - (start.y - 50))).toBeLessThan(1.5);
-    for (const i of [0, 1, 2, 4]) expect(after.tangents[i]).toEqual(curve.tangents[i]);
+    for (const i of [0, 1, 2, 4]) expect(after.tangents[i]).toEqual(tangents[i]);
   });
 
   it('refuses NaN in the tangent fields with a message and keeps the old tangent', async () => {
@@ -179,6 +183,45 @@ describe('Hermite tangents', () => {
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await page.keyboard.press('Control+z');
     expect((await curveOf()).tangents).toEqual(before.tangents);
+  });
+
+  it('drags a tangent handle with a finger on a touch screen', async () => {
+    const link = await page.evaluate(() =>
+      (window as unknown as LabWindow).__motionLab.sharing.link(),
+    );
+    const context = await browser.newContext({
+      viewport: { width: 900, height: 700 },
+      hasTouch: true,
+    });
+    const touch = await context.newPage();
+    await touch.goto(link);
+    await touch.waitForFunction(
+      () => ((window as unknown as Partial<LabWindow>).__motionLab?.frames ?? 0) > 0,
+    );
+    await pauseAt(touch, 0);
+    const curve = await curveOf(touch);
+    const tangents = curve.tangents.length > 0 ? curve.tangents : derivedTangents(curve);
+    const start = await screenPosition(touch, tip(curve.points[3]!, tangents[3]!));
+    // Touch events through the DevTools protocol: Chromium turns them into pointer events of
+    // pointerType 'touch', as from a real screen.
+    const cdp = await context.newCDPSession(touch);
+    const at = (dx: number, dy: number) => [{ x: start.x + dx, y: start.y + dy }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0, 0) });
+    for (let step = 1; step <= 6; step += 1) {
+      await cdp.send('Input.dispatchTouchEvent', {
+        type: 'touchMove',
+        touchPoints: at(-8 * step, 6 * step),
+      });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    const after = await curveOf(touch);
+    expect(after.points).toEqual(curve.points);
+    const end = await screenPosition(touch, tip(after.points[3]!, after.tangents[3]!));
+    expect(Math.abs(end.x - (start.x - 48))).toBeLessThan(1.5);
+    expect(Math.abs(end.y - (start.y + 36))).toBeLessThan(1.5);
+    for (const i of [0, 1, 2, 4]) expect(after.tangents[i]).toEqual(tangents[i]);
+    expect(uncaughtErrors(touch)).toEqual([]);
+    await context.close();
   });
 
   it('threw no uncaught exception', () => {
