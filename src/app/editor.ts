@@ -36,7 +36,7 @@ const CLICK_SLOP_PIXELS = 5;
 const PICK_RADIUS: Record<string, number> = { mouse: 10, pen: 14, touch: 24 };
 
 /** What a press grabbed: point `index` of a curve, or the tangent handle of that point. */
-export interface HandlePick {
+interface HandlePick {
   readonly curveId: string;
   readonly index: number;
   readonly kind: 'point' | 'tangent';

@@ -15,6 +15,7 @@ import {
 import { catmullRomTangents } from '../../../src/core/curves/catmull-rom';
 import { createBezier } from '../../../src/core/curves/bezier';
 import { createHermiteSegment } from '../../../src/core/curves/hermite';
+import { hermiteTangentsOf } from '../../../src/core/curves/spline';
 import type { Vec3 } from '../../../src/core/vector';
 import { defaultScene } from '../../../src/sim/default-scene';
 import type { Scene } from '../../../src/sim/scene';
@@ -96,6 +97,18 @@ describe('the Hermite tangent handle is the Bézier control point', () => {
       }),
       { numRuns: 200 },
     );
+  });
+
+  it('puts the handles at the tangents the curve is drawn with: given ones, derived for the rest', () => {
+    const spec = { ...hermiteScene().curves[0]!, closed: true };
+    const derived = catmullRomTangents(spec.points, true, spec.catmullRom.tension);
+    const partial = { ...spec, tangents: [[3, 0, 0] as Vec3] };
+    const expected = spec.points.map((p, i) => tangentHandle(p, i === 0 ? [3, 0, 0] : derived[i]!));
+    expect(hermiteTangentsOf(partial)).toEqual([[3, 0, 0], ...derived.slice(1)]);
+    expect(tangentHandlesOf(partial)).toEqual(expected);
+    // Extra tangents (more than points) are ignored, as createSpline ignores them.
+    const extra = { ...spec, tangents: [...derived, [9, 9, 9] as Vec3] };
+    expect(hermiteTangentsOf(extra)).toEqual(derived);
   });
 
   it('has no tangent handles for another family or a single point', () => {
