@@ -52,7 +52,7 @@ export const TANGENT_COLOR = 0x0f8a66;
 export const SELECTED_TANGENT_COLOR = 0xe0245e;
 
 /** A tangent handle is this fraction of a point handle's size (a smaller target, on purpose). */
-const TANGENT_HANDLE_SIZE = 0.7;
+const TANGENT_HANDLE_SIZE = 0.8;
 
 /** Where the tangent handle of point p with tangent t sits: p + t/3, the Bézier control point. */
 export function tangentHandle(point: Vec3, tangent: Vec3): Vec3 {
