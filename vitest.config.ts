@@ -30,6 +30,7 @@ export default defineConfig({
           include: [
             'three',
             'three/addons/controls/OrbitControls.js',
+            'three/addons/controls/TransformControls.js',
             'three/addons/lines/Line2.js',
             'three/addons/lines/LineGeometry.js',
             'three/addons/lines/LineMaterial.js',
