@@ -1,7 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { CatmullRomCurve3, CubicBezierCurve3, Vector3 } from 'three';
-import { createSpline, type SplineDescription } from '../../../src/core/curves/spline';
+import {
+  createSpline,
+  hermiteTangentsOf,
+  type SplineDescription,
+} from '../../../src/core/curves/spline';
 import { createCatmullRom } from '../../../src/core/curves/catmull-rom';
 import { createBSpline } from '../../../src/core/curves/bspline';
 import { maxAbsDifference, type Vec3 } from '../../../src/core/vector';
@@ -109,6 +113,35 @@ describe('createSpline: each type', () => {
     const curve = createSpline({ ...base, type: 'hermite', tangents: [[5, 0, 0]] });
     expect(maxAbsDifference(curve.firstDerivative(0), [30, 0, 0])).toBeLessThan(1e-12);
     expect(curve.fallback).toMatch(/1 tangents for 7 points/);
+  });
+
+  it('hermiteTangentsOf gives the tangents the curve is drawn with: written back, the curve is the same', () => {
+    const description: SplineDescription = {
+      ...base,
+      type: 'hermite',
+      tangents: [[5, 0, 0]],
+      catmullRom: { parametrization: 'uniform', tension: 0.35 },
+    };
+    const tangents = hermiteTangentsOf(description);
+    expect(tangents).toHaveLength(seven.length);
+    expect(tangents[0]).toEqual([5, 0, 0]);
+    // Interior: τ(Pᵢ₊₁ − Pᵢ₋₁), and P′ at the i-th knot of the 6 segments is 6 Tᵢ.
+    const curve = createSpline(description);
+    for (let i = 1; i < seven.length - 1; i++) {
+      const next = seven[i + 1] as Vec3;
+      const previous = seven[i - 1] as Vec3;
+      const expected: Vec3 = [0, 1, 2].map((k) => 0.35 * (next[k]! - previous[k]!)) as never;
+      expect(maxAbsDifference(tangents[i] as Vec3, expected)).toBeLessThan(1e-15);
+      const derivative = curve.firstDerivative(i / 6 + 1e-12);
+      expect(maxAbsDifference(derivative, expected.map((x) => 6 * x) as never)).toBeLessThan(1e-9);
+    }
+    const written = createSpline({ ...description, tangents });
+    for (const u of parameters) {
+      expect(maxAbsDifference(written.point(u), curve.point(u))).toBeLessThan(1e-15);
+    }
+    // Extra tangents are dropped.
+    const extra = hermiteTangentsOf({ ...description, tangents: [...tangents, [9, 9, 9]] });
+    expect(extra).toEqual(tangents);
   });
 
   it('where the type is polyline, it is the polygon through the points', () => {
