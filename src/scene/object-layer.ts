@@ -38,7 +38,7 @@ const scale = new Vector3();
 const color = new Color();
 
 /** Moving objects are about eight screen units long, large enough to read their orientation. */
-const OBJECT_SIZE = 8;
+export const OBJECT_SIZE = 8;
 
 export function createObjectLayer(): ObjectLayer {
   const object = new Group();

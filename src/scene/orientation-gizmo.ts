@@ -33,6 +33,7 @@ import { dot, isFiniteQuaternion, negate, normalize } from '../core/rotation/qua
 import { evaluateObject } from '../sim/evaluate';
 import type { ObjectShape, Quaternion, Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
+import { OBJECT_SIZE } from './object-layer';
 import { shapeGeometry } from './object-shapes';
 import { screenUnit } from './screen-scale';
 import { fromThreeQuaternion, toThreeQuaternion, toVector3 } from './three-adapter';
@@ -83,8 +84,6 @@ export const GIZMO_POSE_NAME = 'orientation-gizmo-pose';
 
 /** The key pose's copy of the object: see-through, so the rings and the path behind it read. */
 const POSE_OPACITY = 0.45;
-/** The moving objects' length in screen units (the object layer's OBJECT_SIZE). */
-const POSE_SIZE = 8;
 
 export function createOrientationGizmo(
   viewport: Viewport,
@@ -107,7 +106,8 @@ export function createOrientationGizmo(
   pose.frustumCulled = false;
   // Sized like the moving objects, a fixed number of screen units, for the camera of this draw.
   pose.onBeforeRender = (_renderer, _scene, camera) => {
-    const size = screenUnit(camera as typeof viewport.camera, viewport.controls.target) * POSE_SIZE;
+    const size =
+      screenUnit(camera as typeof viewport.camera, viewport.controls.target) * OBJECT_SIZE;
     if (pose.scale.x === size) return;
     pose.scale.setScalar(size);
     pose.updateMatrixWorld();
