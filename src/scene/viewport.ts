@@ -37,23 +37,46 @@ export interface CameraView {
 
 export const BACKGROUND_COLOR = 0xf4f5f7;
 
+/** The renderer string of a WebGL context (unmasked where the browser allows). */
+function rendererName(gl: WebGLRenderingContext | WebGL2RenderingContext): string {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+}
+
+const SOFTWARE_RENDERER = /swiftshader|llvmpipe|software/i;
+
 /**
  * True for a CPU rasterizer (SwiftShader, llvmpipe): there multisampling multiplies the cost of
  * every pixel, so the view goes without it and stays interactive.
  */
 export function isSoftwareRenderer(renderer: WebGLRenderer): boolean {
-  const gl = renderer.getContext();
-  const info = gl.getExtension('WEBGL_debug_renderer_info');
-  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-  return /swiftshader|llvmpipe|software/i.test(name);
+  return SOFTWARE_RENDERER.test(rendererName(renderer.getContext()));
 }
 
+/**
+ * The renderer, multisampled unless the rasterizer is a CPU one. The context is first created
+ * without multisampling, which is what a software rasterizer keeps, so there it is the only
+ * context the page creates (each costs ~100 ms in SwiftShader); on a GPU it is let go and a
+ * multisampled one made (a few milliseconds there).
+ */
 function createRenderer(antialias: boolean): WebGLRenderer {
-  const renderer = new WebGLRenderer({ antialias });
-  if (!antialias || !isSoftwareRenderer(renderer)) return renderer;
-  renderer.dispose();
-  renderer.forceContextLoss();
-  return new WebGLRenderer({ antialias: false });
+  const canvas = document.createElement('canvas');
+  // three.js's own defaults, so the renderer can take this context as its own.
+  const context = canvas.getContext('webgl2', {
+    alpha: false,
+    depth: true,
+    stencil: false,
+    antialias: false,
+    premultipliedAlpha: true,
+    preserveDrawingBuffer: false,
+    powerPreference: 'default',
+  });
+  if (context === null) return new WebGLRenderer({ antialias }); // three reports the failure
+  if (!antialias || SOFTWARE_RENDERER.test(rendererName(context))) {
+    return new WebGLRenderer({ canvas, context });
+  }
+  context.getExtension('WEBGL_lose_context')?.loseContext();
+  return new WebGLRenderer({ antialias: true });
 }
 
 export class Viewport {
@@ -72,6 +95,8 @@ export class Viewport {
   readonly #renderListeners = new Set<() => void>();
   #dirty = true;
   readonly #size = new Vector2();
+  /** Whether the drawing buffer has been given the container's size yet (see the constructor). */
+  #sized = false;
 
   constructor(container: HTMLElement, options: { antialias?: boolean } = {}) {
     this.#container = container;
@@ -96,9 +121,11 @@ export class Viewport {
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
 
+    // The drawing buffer is sized at the first resize or draw, not here: the page around the
+    // view may still be laid out, and every resize reallocates it (tens of milliseconds in
+    // software WebGL).
     this.#resizeObserver = new ResizeObserver(() => this.resize());
     this.#resizeObserver.observe(container);
-    this.resize();
   }
 
   get canvas(): HTMLCanvasElement {
@@ -131,6 +158,7 @@ export class Viewport {
   }
 
   render(): void {
+    if (!this.#sized) this.resize();
     this.#dirty = false;
     for (const layer of this.#layers) {
       if (isCameraAware(layer)) layer.beforeRender(this.camera, this.controls.target);
@@ -152,7 +180,15 @@ export class Viewport {
     // milliseconds in software WebGL): the observer's first call, at the size the constructor
     // already set, must not do it again.
     const size = this.renderer.getSize(this.#size);
-    if (size.x === width && size.y === height && this.camera.aspect === width / height) return;
+    if (
+      this.#sized &&
+      size.x === width &&
+      size.y === height &&
+      this.camera.aspect === width / height
+    ) {
+      return;
+    }
+    this.#sized = true;
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();

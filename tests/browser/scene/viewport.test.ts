@@ -50,6 +50,33 @@ describe('viewport', () => {
     expect(view.axes.visible).toBe(true);
   });
 
+  it('on a software rasterizer the page creates one WebGL context, not a multisampled one first', () => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    let contexts = 0;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: never[]) {
+      if (String(args[0]).startsWith('webgl')) contexts += 1;
+      return (getContext as (...a: never[]) => RenderingContext | null).apply(this, args);
+    } as typeof getContext;
+    try {
+      const view = create();
+      expect(contexts).toBe(isSoftwareRenderer(view.renderer) ? 1 : 2);
+    } finally {
+      HTMLCanvasElement.prototype.getContext = getContext;
+    }
+  });
+
+  it('sizes the drawing buffer once, at the first resize or draw, to the container', () => {
+    const view = create();
+    const ratio = view.renderer.getPixelRatio();
+    view.render();
+    expect(view.canvas.width).toBe(Math.floor(320 * ratio));
+    expect(view.canvas.height).toBe(Math.floor(240 * ratio));
+    const before = view.frames;
+    view.resize(); // same size: nothing to do, no new draw requested
+    expect(view.renderIfNeeded()).toBe(false);
+    expect(view.frames).toBe(before);
+  });
+
   it('renders without multisampling on a software rasterizer', () => {
     const view = create();
     const attributes = view.renderer.getContext().getContextAttributes();
