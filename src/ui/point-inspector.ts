@@ -44,6 +44,35 @@ export function parseCoordinate(text: string, axis: string): CoordinateParse {
 /** Shortest text that reads back as the same number, trimmed of float noise for display. */
 const formatCoordinate = (value: number): string => String(Number(value.toPrecision(12)));
 
+/** A labelled text field for one number, appended to `container` (`parseCoordinate` reads it). */
+function numberField(
+  container: HTMLElement,
+  id: string,
+  label: string,
+  description: string,
+): HTMLInputElement {
+  const input = element('input', {
+    className: 'input',
+    attributes: {
+      type: 'text',
+      inputmode: 'decimal',
+      autocomplete: 'off',
+      spellcheck: 'false',
+      id,
+      'aria-label': description,
+      'data-test': id,
+    },
+  });
+  container.append(
+    element('label', {
+      className: 'field',
+      attributes: { for: id },
+      children: [element('span', { className: 'field__label', text: label }), input],
+    }),
+  );
+  return input;
+}
+
 export interface InspectorActions {
   insertPoint(): void;
   deletePoint(): void;
@@ -73,27 +102,9 @@ export function mountPointInspector(
     className: 'field__message',
     attributes: { role: 'alert', 'aria-live': 'assertive', 'data-test': 'inspector-message' },
   });
-  const inputs = AXES.map((axis) => {
-    const input = element('input', {
-      className: 'input',
-      attributes: {
-        type: 'text',
-        inputmode: 'decimal',
-        autocomplete: 'off',
-        spellcheck: 'false',
-        id: `inspector-${axis}`,
-        'aria-label': `${axis} coordinate of the selected point`,
-        'data-test': `inspector-${axis}`,
-      },
-    });
-    const label = element('label', {
-      className: 'field',
-      attributes: { for: input.id },
-      children: [element('span', { className: 'field__label', text: axis }), input],
-    });
-    fields.append(label);
-    return input;
-  });
+  const inputs = AXES.map((axis) =>
+    numberField(fields, `inspector-${axis}`, axis, `${axis} coordinate of the selected point`),
+  );
   const buttons = element('div', {
     className: 'inspector__buttons',
     children: [
@@ -114,27 +125,14 @@ export function mountPointInspector(
     attributes: { 'data-test': 'inspector-tangent-source', 'aria-live': 'polite' },
   });
   const tangentFields = element('div', { className: 'inspector__fields' });
-  const tangentInputs = AXES.map((axis) => {
-    const input = element('input', {
-      className: 'input',
-      attributes: {
-        type: 'text',
-        inputmode: 'decimal',
-        autocomplete: 'off',
-        spellcheck: 'false',
-        id: `inspector-tangent-${axis}`,
-        'aria-label': `${axis} component of the selected point's tangent`,
-        'data-test': `inspector-tangent-${axis}`,
-      },
-    });
-    const label = element('label', {
-      className: 'field',
-      attributes: { for: input.id },
-      children: [element('span', { className: 'field__label', text: `T${axis}` }), input],
-    });
-    tangentFields.append(label);
-    return input;
-  });
+  const tangentInputs = AXES.map((axis) =>
+    numberField(
+      tangentFields,
+      `inspector-tangent-${axis}`,
+      `T${axis}`,
+      `${axis} component of the selected point's tangent`,
+    ),
+  );
   const deriveButton = button(
     'Derive tangents',
     'Reset every tangent of this curve to the Catmull-Rom tangents, derived from the neighbouring points',
