@@ -41,6 +41,20 @@ const G_COLOR = '#1f6feb';
 const SPEED_COLOR = '#0c8599';
 const TABLE_COLOR = '#868e96';
 
+/** A table row for one method: its name as the row header (explanation on hover), then `cells`. */
+function methodRow(
+  row: { readonly id: string; readonly name: string; readonly explanation: string },
+  ...cells: HTMLElement[]
+): HTMLTableRowElement {
+  const tr = element('tr');
+  tr.dataset.method = row.id;
+  tr.title = row.explanation;
+  const name = element('th', row.name);
+  name.setAttribute('scope', 'row');
+  tr.append(name, ...cells);
+  return tr;
+}
+
 /** The curve the panel measures: the selected one, else the first with at least two points. */
 function measuredCurve(scene: Scene, context: AppContext): CurveSpec | null {
   const selected = context.getSelection().curveId;
@@ -212,22 +226,16 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     methodCaption.textContent = `Reference length ${reference.toPrecision(15)} (adaptive Gauss, 10 points, tolerance 1e-15).`;
     const dash = '—';
     methodBody.replaceChildren(
-      ...rows.map((row) => {
-        const tr = element('tr');
-        tr.dataset.method = row.id;
-        tr.title = row.explanation;
-        const name = element('th', row.name);
-        name.setAttribute('scope', 'row');
-        tr.append(
-          name,
+      ...rows.map((row) =>
+        methodRow(
+          row,
           element('td', row.value === null ? 'n/a' : row.value.toPrecision(10)),
           element('td', row.error === null ? dash : formatValue(row.error, 2)),
           element('td', row.errorEstimate === null ? dash : formatValue(row.errorEstimate, 2)),
           element('td', row.evaluations === null ? dash : String(row.evaluations)),
           element('td', row.microseconds === null ? dash : formatValue(row.microseconds, 3)),
-        );
-        return tr;
-      }),
+        ),
+      ),
     );
     explanations.replaceChildren(
       ...rows.map((row) => {
@@ -245,22 +253,16 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     const { rows } = parameterMethods(curve, parametrization, s, options);
     const dash = '—';
     rootBody.replaceChildren(
-      ...rows.map((row) => {
-        const tr = element('tr');
-        tr.dataset.method = row.id;
-        tr.title = row.explanation;
-        const name = element('th', row.name);
-        name.setAttribute('scope', 'row');
-        tr.append(
-          name,
+      ...rows.map((row) =>
+        methodRow(
+          row,
           element('td', row.u === null ? `fails: ${row.note}` : row.u.toPrecision(12)),
           element('td', row.error === null ? dash : formatValue(row.error, 2)),
           element('td', row.iterations === null ? dash : String(row.iterations)),
           element('td', String(row.evaluations)),
           element('td', formatValue(row.microseconds, 3)),
-        );
-        return tr;
-      }),
+        ),
+      ),
     );
     rootNotes.replaceChildren(
       ...rows.map((row) => {
