@@ -50,3 +50,19 @@ export function requireSplitTimes(t1: number, t2: number): void {
     throw new RangeError(`split times must satisfy 0 ≤ t1 ≤ t2 ≤ 1, got t1 = ${t1}, t2 = ${t2}`);
   }
 }
+
+/**
+ * The phase of a three-phase ease (0: ease-in on [0, t₁), 1: cruise on [t₁, t₂), 2: ease-out on
+ * [t₂, 1]) that holds time t ∈ [0, 1], by the one-sided rule of this file: at a split the phase
+ * on the right, at t = 1 the last non-empty phase (the left-hand one). An empty phase (t₁ = 0,
+ * t₁ = t₂ or t₂ = 1) is never returned, so no phase formula divides by its zero length.
+ * Assumes 0 ≤ t₁ ≤ t₂ ≤ 1 (`requireSplitTimes`).
+ */
+export function threePhaseIndex(t: number, t1: number, t2: number): 0 | 1 | 2 {
+  if (t < t1) return 0;
+  if (t < t2) return 1;
+  if (t < 1 || t2 < 1) return 2;
+  // t = t₂ = 1: the ease-out is empty, so the left-hand phase is the cruise, or the ease-in when
+  // the cruise is empty too (t₁ = t₂ = 1: s = t², the regression of issue 9's defect 6).
+  return t1 < t2 ? 1 : 0;
+}

@@ -20,12 +20,17 @@
  * around (1 − t₂); the forms above are Parent's, re-derived here. Its "a = −a₀" on [t₂, 1] holds
  * only when the phases are symmetric (t₁ = 1 − t₂); in general the deceleration is v₀/(1 − t₂).
  * Position and velocity are continuous at t₁ and t₂; acceleration jumps (right-hand value
- * returned at a split, left-hand at t = 1).
+ * returned at a split, left-hand at t = 1, an empty phase never: `threePhaseIndex`).
  *
  * Domain: 0 ≤ t₁ ≤ t₂ ≤ 1; t₁ = 0 or t₂ = 1 drop a phase (the speed then jumps at the start or
  * end); t₁ = 0, t₂ = 1 is constant speed. t is clamped to [0, 1]. Exact: polynomial pieces.
  */
-import { checkedTime, requireSplitTimes, type DistanceTime } from './distance-time';
+import {
+  checkedTime,
+  requireSplitTimes,
+  threePhaseIndex,
+  type DistanceTime,
+} from './distance-time';
 
 export interface ParabolicEase extends DistanceTime {
   readonly t1: number;
@@ -46,7 +51,7 @@ export function easeParabolic(t1: number, t2: number): ParabolicEase {
   const decelerationRate = decelerationLength > 0 ? cruiseSpeed / decelerationLength : 0;
   const distanceAtT1 = (cruiseSpeed * t1) / 2;
   const distanceAtT2 = distanceAtT1 + cruiseSpeed * (t2 - t1);
-  const phase = (t: number): 0 | 1 | 2 => (t < t1 ? 0 : t < t2 || decelerationLength === 0 ? 1 : 2);
+  const phase = (t: number): 0 | 1 | 2 => threePhaseIndex(t, t1, t2);
   return {
     kind: 'parabolic ease',
     t1,

@@ -18,7 +18,12 @@
  * Domain: 0 ≤ t₁ ≤ t₂ ≤ 1 (t₁ = 0 or t₂ = 1 drop a phase; t₁ = t₂ = ½ is the plain sine ease;
  * t₁ = 0, t₂ = 1 is constant speed). t is clamped to [0, 1]. Exact to round-off.
  */
-import { checkedTime, requireSplitTimes, type DistanceTime } from './distance-time';
+import {
+  checkedTime,
+  requireSplitTimes,
+  threePhaseIndex,
+  type DistanceTime,
+} from './distance-time';
 
 export interface SineCruiseEase extends DistanceTime {
   readonly t1: number;
@@ -33,8 +38,8 @@ export function easeSineCruise(t1: number, t2: number): SineCruiseEase {
   const easeOutLength = 1 - t2;
   const distance = t1 / halfPi + (t2 - t1) + easeOutLength / halfPi;
   const cruiseSpeed = 1 / distance;
-  // Each phase is used only when its interval is non-empty, so t₁ = 0 or t₂ = 1 never divides by 0.
-  const phase = (t: number): 0 | 1 | 2 => (t < t1 ? 0 : t < t2 || easeOutLength === 0 ? 1 : 2);
+  // An empty phase is never picked (`threePhaseIndex`), so t₁ = 0 or t₂ = 1 never divides by 0.
+  const phase = (t: number): 0 | 1 | 2 => threePhaseIndex(t, t1, t2);
   return {
     kind: 'sine ease with cruise',
     t1,
