@@ -4,15 +4,20 @@
  * (1, 1) with control points (x1, y1), (x2, y2), whose x is time and y progress. For a time t
  * solve x(u) = t for the curve parameter u, then progress = y(u).
  *
- * Solver (Chromium's SolveCurveX): a first guess by linear interpolation in 11 samples of x(u),
- * at most 4 Newton steps on x(u) − t, then bisection in the sample bracket until
- * |x(u) − t| < ε. x1, x2 ∈ [0, 1] make x(u) non-decreasing, so the root is unique. Newton
- * converges quadratically from the guess; bisection halves the bracket (≤ 53 steps).
+ * `progress(time)` is Chromium's solver, step for step (ui/gfx/geometry/cubic_bezier.{h,cc},
+ * `CubicBezier::Solve`, which Blink's CubicBezierTimingFunction::Evaluate calls): a first guess by
+ * linear interpolation in 11 samples of x(u) at u = 0.1·i, at most 4 Newton steps on x(u) − t
+ * that stop when |x(u) − t| < ε = 1e-7 or |x′(u)| < 1e-7, then bisection in the sample bracket
+ * starting from Newton's last iterate, until |x(u) − t| < ε; times outside [0, 1] extrapolate
+ * linearly with Chromium's end gradients. The same arithmetic in the same order gives the same
+ * doubles: the browser test (tests/browser/css-easing.test.ts) finds it equal to Chromium's
+ * `getComputedTiming().progress` to 1e-6 on 24 curves × 51 times (observed ≤ 7e-13). Its own
+ * error against the exact curve is that of an x off by up to 1e-7, |Δy| ≈ 1e-7·|dy/dx|: 1.2e-4
+ * for cubic-bezier(0, 1, 0, 1) at t = 1e-5, beside its vertical tangent.
  *
- * `progress(time)` reproduces a browser: ε = CSS_BEZIER_BROWSER_EPSILON (1e-7, so an error in y
- * up to ~1e-7·|dy/dx|), and times outside [0, 1] extrapolate linearly with the end slopes as
- * Chromium does. The DistanceTime methods solve to ε = CSS_BEZIER_EXACT_EPSILON (round-off) on
- * the clamped time, so s, v = y′/x′ and a = (y″x′ − y′x″)/x′³ agree to round-off.
+ * The DistanceTime methods solve to ε = CSS_BEZIER_EXACT_EPSILON (round-off) on the clamped time
+ * by a guarded Newton–bisection (`solveParameter`), so s, v = y′/x′ and a = (y″x′ − y′x″)/x′³
+ * agree to round-off. x1, x2 ∈ [0, 1] make x(u) non-decreasing, so the root is unique.
  *
  * Vertical tangents: x′(u) = 0 only at u = 0 (x1 = 0), u = 1 (x2 = 1) or u = ½ (x1 = 1, x2 = 0).
  * There the velocity and acceleration are their limits along the curve (Taylor expansion at u,
@@ -65,16 +70,52 @@ export function cssCubicBezier(x1: number, y1: number, x2: number, y2: number): 
   const sampleY = (u: number) => ((ay * u + by) * u + cy) * u;
   const derivativeX = (u: number) => (3 * ax * u + 2 * bx) * u + cx;
   const derivativeY = (u: number) => (3 * ay * u + 2 * by) * u + cy;
-  const samples = Array.from({ length: SPLINE_SAMPLES }, (_, i) =>
-    sampleX(i / (SPLINE_SAMPLES - 1)),
-  );
+  // Chromium's samples, at u = i·Δ with Δ = 0.1 (not i/10: the doubles differ in the last bit).
+  const sampleStep = 1 / (SPLINE_SAMPLES - 1);
+  const samples = Array.from({ length: SPLINE_SAMPLES }, (_, i) => sampleX(i * sampleStep));
+
+  /** Chromium's CubicBezier::SolveCurveX with ε = kBezierEpsilon, statement for statement. */
+  const browserParameter = (time: number): number => {
+    const epsilon = CSS_BEZIER_BROWSER_EPSILON;
+    // Chromium leaves the bracket unset when time lies above the last sample (round-off at
+    // time = 1); Newton then returns at once, so [0, 1] here changes nothing.
+    let low = 0;
+    let high = 1;
+    let u = time;
+    for (let i = 1; i < SPLINE_SAMPLES; i++) {
+      if (time <= samples[i]!) {
+        high = sampleStep * i;
+        low = high - sampleStep;
+        u = low + ((high - low) * (time - samples[i - 1]!)) / (samples[i]! - samples[i - 1]!);
+        break;
+      }
+    }
+    let error = 0;
+    for (let i = 0; i < NEWTON_ITERATIONS; i++) {
+      error = sampleX(u) - time;
+      if (Math.abs(error) < epsilon) return u;
+      const slope = derivativeX(u);
+      if (Math.abs(slope) < epsilon) break;
+      u = u - error / slope;
+    }
+    if (Math.abs(error) < epsilon) return u;
+    // Bisection from Newton's last iterate. Chromium loops while low < high; the cap (never
+    // reached with ε = 1e-7, where ~30 halvings suffice) only guards against a stall.
+    for (let i = 0; i < 1100 && low < high; i++) {
+      const x = sampleX(u);
+      if (Math.abs(x - time) < epsilon) return u;
+      if (time > x) low = u;
+      else high = u;
+      u = (high + low) * 0.5;
+    }
+    return u;
+  };
 
   const solveParameter = (time: number, epsilon = CSS_BEZIER_BROWSER_EPSILON): number => {
     let sample = 1;
     while (sample < SPLINE_SAMPLES - 1 && !(time <= samples[sample]!)) sample++;
-    const step = 1 / (SPLINE_SAMPLES - 1);
-    let low = (sample - 1) * step;
-    let high = sample * step;
+    let low = (sample - 1) * sampleStep;
+    let high = sample * sampleStep;
     const xLow = samples[sample - 1]!;
     const xHigh = samples[sample]!;
     let u =
@@ -118,7 +159,7 @@ export function cssCubicBezier(x1: number, y1: number, x2: number, y2: number): 
     requireFinite(time, 'time');
     if (time < 0) return startGradient * time;
     if (time > 1) return 1 + endGradient * (time - 1);
-    return sampleY(solveParameter(time));
+    return sampleY(browserParameter(time));
   };
 
   const parameterAt = (time: number): number => {

@@ -69,6 +69,18 @@ describe('cssCubicBezier', () => {
     }
   });
 
+  it('stops where the browser stops: |x(u) − t| < 1e-7, so beside a vertical tangent y is off by 1.2e-4', () => {
+    // cubic-bezier(0, 1, 0, 1) is x = u³, y = 1 − (1 − u)³: the u behind a progress is exact.
+    const curve = cssCubicBezier(0, 1, 0, 1);
+    for (const t of [1e-5, 5e-5, 1e-4, 1e-3, 0.1, 0.5]) {
+      const u = 1 - Math.cbrt(1 - curve.progress(t));
+      expect(Math.abs(u ** 3 - t)).toBeLessThan(1.01e-7);
+    }
+    const error = Math.abs(curve.progress(1e-5) - curve.position(1e-5));
+    expect(error).toBeGreaterThan(1.1e-4);
+    expect(error).toBeLessThan(1.3e-4);
+  });
+
   it('extrapolates outside [0, 1] with Chromium’s end gradients', () => {
     expect(ease.progress(-0.5)).toBeCloseTo(-0.2, 15); // y1/x1 = 0.4
     expect(ease.progress(1.5)).toBe(1); // (y2 − 1)/(x2 − 1) = 0
