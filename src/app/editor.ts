@@ -27,8 +27,7 @@ import {
   workPlaneThrough,
 } from '../scene/work-plane';
 import type { EditorState } from '../ui/editor-state';
-import { appendPoint, movePoint, setTangent } from '../ui/scene-edits';
-import { activeCurveId } from '../ui/toolbar';
+import { activeCurveId, appendPoint, movePoint, setTangent } from '../sim/curves/edits';
 
 /** A press that moves less than this (CSS pixels) is a click, not an orbit or a drag. */
 const CLICK_SLOP_PIXELS = 5;

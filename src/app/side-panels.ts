@@ -11,7 +11,6 @@ import type { AppContext } from '../ui/context';
 import type { EditorState } from '../ui/editor-state';
 import { mountArcLengthPanel } from '../ui/panels/arc-length-panel';
 import { mountFittingPanel } from '../ui/panels/fitting-panel';
-import { setKeyRotation, withOrientation } from '../ui/panels/orientation-edit';
 import { mountOrientationPanel } from '../ui/panels/orientation-panel';
 import { mountSpeedPanel } from '../ui/panels/speed-panel';
 import { mountPointInspector, type InspectorActions } from '../ui/point-inspector';
@@ -33,10 +32,7 @@ export function mountSidePanels(
   actions: InspectorActions,
   viewport: Viewport,
 ): SidePanels {
-  const orientationGizmo = createOrientationGizmo(viewport, store, {
-    setKeyRotation: (scene, objectId, frame, q) =>
-      withOrientation(scene, objectId, (spec) => setKeyRotation(spec, frame, q)),
-  });
+  const orientationGizmo = createOrientationGizmo(viewport, store);
   const side = mountSidePanel(
     main,
     { ...context, orientationGizmo },

@@ -31,7 +31,8 @@ import {
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { dot, isFiniteQuaternion, negate, normalize } from '../core/rotation/quaternion';
 import { evaluateObject } from '../sim/evaluate';
-import type { ObjectShape, Quaternion, Scene } from '../sim/scene';
+import { setObjectKeyRotation } from '../sim/orientation/edits';
+import type { ObjectShape, Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
 import { OBJECT_SIZE } from './object-layer';
 import { shapeGeometry } from './object-shapes';
@@ -47,11 +48,6 @@ export interface OrientationKeyRef {
 
 /** The rings' axes: the key's own body axes ('local'), or the world's x, y, z. */
 export type GizmoSpace = 'local' | 'world';
-
-export interface OrientationGizmoOptions {
-  /** The edit that sets key `frame` of object `objectId` to `q` (the same scene when no change). */
-  setKeyRotation(scene: Scene, objectId: string, frame: number, q: Quaternion): Scene;
-}
 
 export interface OrientationGizmo {
   /** The key the gizmo turns (null: none selected, or its panel closed). */
@@ -85,11 +81,7 @@ export const GIZMO_POSE_NAME = 'orientation-gizmo-pose';
 /** The key pose's copy of the object: see-through, so the rings and the path behind it read. */
 const POSE_OPACITY = 0.45;
 
-export function createOrientationGizmo(
-  viewport: Viewport,
-  store: SceneStore,
-  options: OrientationGizmoOptions,
-): OrientationGizmo {
+export function createOrientationGizmo(viewport: Viewport, store: SceneStore): OrientationGizmo {
   const proxy = new Group();
   proxy.name = GIZMO_PROXY_NAME;
   proxy.visible = false;
@@ -154,7 +146,7 @@ export function createOrientationGizmo(
     // (the panel's axis–angle, the link) change as little as the drag did, never by a sign flip.
     const q = dot(unit, current.key.q) < 0 ? negate(unit) : unit;
     const { objectId, frame } = selected!;
-    store.update((scene) => options.setKeyRotation(scene, objectId, frame, q), {
+    store.update((scene) => setObjectKeyRotation(scene, objectId, frame, q), {
       coalesce: gesture,
     });
   };

@@ -15,7 +15,7 @@ import { SCENE_LIMITS } from '../sim/schema';
 import type { Panel } from './context';
 import { button, element } from './dom';
 import type { EditorState } from './editor-state';
-import { deriveTangents, movePoint, setTangent } from './scene-edits';
+import { deriveTangents, movePoint, setTangent } from '../sim/curves/edits';
 
 const AXES = ['x', 'y', 'z'] as const;
 

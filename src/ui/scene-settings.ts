@@ -6,7 +6,7 @@ import type { SceneStore } from '../sim/store';
 import { SCENE_LIMITS } from '../sim/schema';
 import type { AppContext, Panel } from './context';
 import { element, labelled } from './dom';
-import { setBeads, setText, setView } from './scene-edits';
+import { setBeads, setText, setView } from '../sim/edits';
 import { parseBounded } from './timeline-bar';
 
 export function mountSceneSettings(container: HTMLElement, context: AppContext): Panel {

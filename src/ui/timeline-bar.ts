@@ -6,7 +6,7 @@
 import type { SceneStore } from '../sim/store';
 import { SCENE_LIMITS } from '../sim/schema';
 import { button, element, labelled } from './dom';
-import { setTimeline } from './scene-edits';
+import { setTimeline } from '../sim/edits';
 import type { Panel } from './context';
 
 /** What the timeline needs of the playback clock (the app's `Playback` implements it). */

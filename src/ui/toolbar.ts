@@ -17,9 +17,10 @@ import {
   setClosed,
   setCurveVariant,
   setTension,
-  setWorkPlane,
   variantOf,
-} from './scene-edits';
+  activeCurveId,
+} from '../sim/curves/edits';
+import { setWorkPlane } from '../sim/edits';
 
 export interface ToolbarActions {
   /** Opens a lesson's example scene (one undo step). */
@@ -33,14 +34,6 @@ export interface ToolbarActions {
   deletePoint(): void;
   copyLink(): void;
   copyEmbedCode(): void;
-}
-
-/** The curve the toolbar and the editor act on: the selected one, else the first. */
-export function activeCurveId(scene: Scene, selectedCurveId: string | null): string | null {
-  if (selectedCurveId !== null && scene.curves.some((c) => c.id === selectedCurveId)) {
-    return selectedCurveId;
-  }
-  return scene.curves[0]?.id ?? null;
 }
 
 export function mountToolbar(

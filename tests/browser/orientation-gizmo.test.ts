@@ -26,7 +26,7 @@ import {
 import { screenUnit } from '../../src/scene/screen-scale';
 import { Viewport } from '../../src/scene/viewport';
 import type { AppContext, Panel } from '../../src/ui/context';
-import { removeKey, setKeyRotation, withOrientation } from '../../src/ui/panels/orientation-edit';
+import { removeKey, setKeyRotation, withOrientation } from '../../src/sim/orientation/edits';
 import { mountOrientationPanel } from '../../src/ui/panels/orientation-panel';
 
 const KEY_0: Quaternion = [1, 0, 0, 0];
@@ -82,10 +82,7 @@ function setup() {
   document.body.append(container);
   viewport = new Viewport(container);
   const store = new SceneStore(testScene());
-  gizmo = createOrientationGizmo(viewport, store, {
-    setKeyRotation: (scene, objectId, frame, q) =>
-      withOrientation(scene, objectId, (spec) => setKeyRotation(spec, frame, q)),
-  });
+  gizmo = createOrientationGizmo(viewport, store);
   return { view: viewport, store, gizmo };
 }
 

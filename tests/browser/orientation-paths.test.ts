@@ -13,7 +13,7 @@ import {
   sampleFrames,
 } from '../../src/scene/orientation-paths';
 import { orientationCurves } from '../../src/ui/panels/orientation-plots';
-import { ORIENTATION_PRESETS, rotationDegrees } from '../../src/ui/panels/orientation-presets';
+import { ORIENTATION_PRESETS, rotationDegrees } from '../../src/sim/orientation/presets';
 
 const IDENTITY: Quaternion = [1, 0, 0, 0];
 const DEGREE = Math.PI / 180;

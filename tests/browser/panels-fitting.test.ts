@@ -8,7 +8,7 @@ import type { FitSpec } from '../../src/sim/scene';
 import { SceneStore } from '../../src/sim/store';
 import type { AppContext, Panel } from '../../src/ui/context';
 import { mountFittingPanel } from '../../src/ui/panels/fitting-panel';
-import { deviationBetweenSamples, wiggleTable } from '../../src/ui/panels/fitting-edits';
+import { deviationBetweenSamples, wiggleTable } from '../../src/sim/fitting/edits';
 import { createFitLayer } from '../../src/scene/fit-layer';
 
 let mounted: { panel: Panel; root: HTMLElement }[] = [];

@@ -308,7 +308,7 @@ describe('the ease-curve editor', () => {
 
 describe('keys of a preset', () => {
   it('leaves a key free where a CSS ease has a vertical tangent, so the scene stays valid', async () => {
-    const { keysOf } = await import('../../src/ui/panels/speed-keys');
+    const { keysOf } = await import('../../src/sim/speed/edits');
     const { validateScene } = await import('../../src/sim/schema');
     const spec: SpeedSpec = { kind: 'css', x1: 0, y1: 0.5, x2: 1, y2: 0.5 };
     const keys = keysOf(spec);

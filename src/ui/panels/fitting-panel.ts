@@ -38,7 +38,7 @@ import {
   solverDifference,
   wiggleTable,
   withFit,
-} from './fitting-edits';
+} from '../../sim/fitting/edits';
 
 const AXIS_COLORS = ['#d6336c', '#2f9e44', '#1c7ed6'] as const;
 const AXIS_NAMES = ['x', 'y', 'z'] as const;

@@ -32,14 +32,14 @@ import {
   setField,
   setKeyRotation,
   withOrientation,
-} from './orientation-edit';
+} from '../../sim/orientation/edits';
 import { createKeyEditor } from './orientation-key-editor';
 import {
   createOrientationPlots,
   orientationCurves,
   type OrientationCurves,
 } from './orientation-plots';
-import { ORIENTATION_PRESETS } from './orientation-presets';
+import { ORIENTATION_PRESETS } from '../../sim/orientation/presets';
 
 const DEGREES_PER_RADIAN = 180 / Math.PI;
 

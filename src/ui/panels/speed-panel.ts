@@ -22,7 +22,7 @@ import type { DistanceTime } from '../../core/speed/distance-time';
 import { SPEED_PRESETS, type SpeedPreset } from '../../core/speed/presets';
 import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
 import { parameter } from '../../core/units';
-import { parametrizationOf } from '../../sim/build-curve';
+import { distanceTimeOf, parametrizationOf } from '../../sim/build-curve';
 import { SCENE_LIMITS } from '../../sim/schema';
 import type { SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
@@ -38,7 +38,6 @@ import {
 } from '../plot/dom';
 import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
-import { speedFunction } from './speed-function';
 import {
   addKey,
   asKeys,
@@ -52,7 +51,7 @@ import {
   setKeyVelocity,
   snapToFrame,
   withSpeed,
-} from './speed-keys';
+} from '../../sim/speed/edits';
 
 /** Length of a tangent handle in the editor's unit square (t and s both in [0, 1]). */
 const TANGENT_HANDLE_LENGTH = 0.08;
@@ -518,7 +517,7 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     if (!object) return;
     const F = frames();
     const frame = snap ? Math.round(context.getFrame()) : context.getFrame();
-    const ease = speedFunction(object.speed);
+    const ease = distanceTimeOf(object.speed);
     const fraction = ease.position(Math.min(1, Math.max(0, frame / F)));
     store.update((scene) => pinSpeedKey(scene, object.id, frame, fraction));
     const spec = currentSpec();
@@ -578,7 +577,7 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
 
     let ease: DistanceTime;
     try {
-      ease = speedFunction(spec);
+      ease = distanceTimeOf(spec);
     } catch (error) {
       warning.replaceChildren(element('span', `This speed cannot be evaluated: ${String(error)}`));
       return;

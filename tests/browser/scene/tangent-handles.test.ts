@@ -28,7 +28,7 @@ import {
   tangentHandlesOf,
 } from '../../../src/scene/curve-layer';
 import { Viewport } from '../../../src/scene/viewport';
-import { setTangent } from '../../../src/ui/scene-edits';
+import { setTangent } from '../../../src/sim/curves/edits';
 
 let viewport: Viewport | null = null;
 afterEach(() => {

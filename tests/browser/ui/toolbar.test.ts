@@ -4,7 +4,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { defaultScene } from '../../../src/sim/default-scene';
 import { SceneStore } from '../../../src/sim/store';
 import { EditorState } from '../../../src/ui/editor-state';
-import { activeCurveId, mountToolbar, type ToolbarActions } from '../../../src/ui/toolbar';
+import { mountToolbar, type ToolbarActions } from '../../../src/ui/toolbar';
 
 afterEach(() => document.body.replaceChildren());
 
@@ -29,13 +29,6 @@ function setUp() {
 }
 
 describe('toolbar', () => {
-  it('acts on the selected curve, else the first one', () => {
-    const scene = defaultScene();
-    expect(activeCurveId(scene, null)).toBe('curve-1');
-    expect(activeCurveId(scene, 'curve-9')).toBe('curve-1');
-    expect(activeCurveId({ ...scene, curves: [] }, null)).toBeNull();
-  });
-
   it('switches the family as one undoable edit and shows that family’s options', () => {
     const { store, byId } = setUp();
     const type = byId<HTMLSelectElement>('toolbar-curve-type');

@@ -3,13 +3,7 @@
  * returns the same scene object when nothing changes (so the store records no empty undo step),
  * and keeps the object's keys sorted by frame with at most one key per frame.
  */
-import type {
-  MovingObject,
-  OrientationKey,
-  OrientationSpec,
-  Quaternion,
-  Scene,
-} from '../../sim/scene';
+import type { MovingObject, OrientationKey, OrientationSpec, Quaternion, Scene } from '../scene';
 
 /** The object the panel edits: the selected one, else the first; null in a scene without any. */
 export function panelObject(scene: Scene, selectedId: string | null): MovingObject | null {
@@ -45,6 +39,17 @@ export function removeKey(spec: OrientationSpec, frame: number): OrientationSpec
   if (!spec.keys.some((k) => k.frame === frame)) return spec;
   return { ...spec, keys: spec.keys.filter((k) => k.frame !== frame) };
 }
+
+/**
+ * Set key `frame` of object `objectId` to `q` (what the rotate gizmo does); the same scene when
+ * the object or the key does not exist or `q` is the key's own value.
+ */
+export const setObjectKeyRotation = (
+  scene: Scene,
+  objectId: string,
+  frame: number,
+  q: Quaternion,
+): Scene => withOrientation(scene, objectId, (spec) => setKeyRotation(spec, frame, q));
 
 /** Set the orientation of the key at `frame`; no key there leaves the spec unchanged. */
 export function setKeyRotation(

@@ -10,9 +10,9 @@ import type { DistanceTime } from '../../core/speed/distance-time';
 import { generalDistanceTime } from '../../core/speed/general-distance-time';
 import { monotoneKeys } from '../../core/speed/monotone-fix';
 import type { SpeedFunctionSpec } from '../../core/speed/speed-function';
-import type { Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
-import { SCENE_LIMITS } from '../../sim/schema';
-import { speedFunction } from './speed-function';
+import type { Scene, SpeedKey, SpeedSpec } from '../scene';
+import { SCENE_LIMITS } from '../schema';
+import { distanceTimeOf } from '../build-curve';
 
 type KeysSpec = Extract<SpeedSpec, { kind: 'keys' }>;
 
@@ -35,7 +35,7 @@ export function withSpeed(scene: Scene, objectId: string, speed: SpeedSpec): Sce
  */
 export function keysOf(spec: SpeedSpec): readonly SpeedKey[] {
   if (spec.kind === 'keys') return spec.keys;
-  const ease = speedFunction(spec);
+  const ease = distanceTimeOf(spec);
   const times = ease.breakpoints.length > 2 ? [...ease.breakpoints] : [0, 0.5, 1];
   // A split at 0 or 1 (t₁ = 0) would repeat an end: keep times strictly increasing.
   const unique = times.filter((t, i) => i === 0 || t - times[i - 1]! > SAME_TIME);
@@ -129,7 +129,7 @@ export function setKeyVelocity(
 
 /** Velocities (path fractions per timeline) of the keys as the curve uses them. */
 export function resolvedVelocities(spec: KeysSpec): readonly number[] {
-  const curve = speedFunction(spec);
+  const curve = distanceTimeOf(spec);
   return 'keys' in curve
     ? (curve as { keys: readonly { v: number }[] }).keys.map((k) => k.v)
     : spec.keys.map(() => 0);

@@ -1,20 +1,13 @@
 /**
- * The editor's changes to a scene, as pure functions Scene → Scene. Each returns a new value
+ * The editor's changes to the curves of a scene, as pure functions Scene → Scene. Each returns a new value
  * (sharing what did not change), so the store can keep it as one undo step and the views can
  * tell by identity what changed. An edit that does not apply (no such curve, index out of range)
  * returns the scene unchanged, which the store ignores.
  */
-import { catmullRomTangents } from '../core/curves/catmull-rom';
-import { hermiteTangentsOf } from '../core/curves/spline';
-import type { Vec3 } from '../core/vector';
-import type {
-  BezierMode,
-  CatmullRomParametrization,
-  CurveSpec,
-  CurveType,
-  Scene,
-  WorkPlane,
-} from '../sim/scene';
+import { catmullRomTangents } from '../../core/curves/catmull-rom';
+import { hermiteTangentsOf } from '../../core/curves/spline';
+import type { Vec3 } from '../../core/vector';
+import type { BezierMode, CatmullRomParametrization, CurveSpec, CurveType, Scene } from '../scene';
 
 /** The curve families as the toolbar offers them: a type plus the option that picks a variant. */
 export type CurveVariant =
@@ -221,38 +214,6 @@ export const setBsplineClamped = (scene: Scene, curveId: string, clamped: boolea
       : { ...curve, bspline: { ...curve.bspline, clamped } },
   );
 
-export const setWorkPlane = (scene: Scene, workPlane: WorkPlane): Scene =>
-  scene.view.workPlane === workPlane ? scene : { ...scene, view: { ...scene.view, workPlane } };
-
-export const setTimeline = (scene: Scene, change: Partial<Scene['timeline']>): Scene => {
-  const timeline = { ...scene.timeline, ...change };
-  const same = (Object.keys(change) as (keyof Scene['timeline'])[]).every(
-    (key) => scene.timeline[key] === timeline[key],
-  );
-  return same ? scene : { ...scene, timeline };
-};
-
-export const setView = (scene: Scene, change: Partial<Scene['view']>): Scene => {
-  const same = (Object.keys(change) as (keyof Scene['view'])[]).every(
-    (key) => scene.view[key] === change[key],
-  );
-  return same ? scene : { ...scene, view: { ...scene.view, ...change } };
-};
-
-export const setBeads = (scene: Scene, change: Partial<Scene['view']['beads']>): Scene => {
-  const beads = { ...scene.view.beads, ...change };
-  const same = (Object.keys(change) as (keyof Scene['view']['beads'])[]).every(
-    (key) => scene.view.beads[key] === beads[key],
-  );
-  return same ? scene : { ...scene, view: { ...scene.view, beads } };
-};
-
-export const setText = (scene: Scene, change: { title?: string; notes?: string }): Scene => {
-  const title = change.title ?? scene.title;
-  const notes = change.notes ?? scene.notes;
-  return title === scene.title && notes === scene.notes ? scene : { ...scene, title, notes };
-};
-
 /** Removes a curve and the objects that ride it (an object needs its curve to be valid). */
 export function removeCurve(scene: Scene, curveId: string): Scene {
   if (!scene.curves.some((c) => c.id === curveId)) return scene;
@@ -261,4 +222,12 @@ export function removeCurve(scene: Scene, curveId: string): Scene {
     curves: scene.curves.filter((c) => c.id !== curveId),
     objects: scene.objects.filter((o) => o.curveId !== curveId),
   };
+}
+
+/** The curve the toolbar and the editor act on: the selected one, else the first. */
+export function activeCurveId(scene: Scene, selectedCurveId: string | null): string | null {
+  if (selectedCurveId !== null && scene.curves.some((c) => c.id === selectedCurveId)) {
+    return selectedCurveId;
+  }
+  return scene.curves[0]?.id ?? null;
 }

@@ -10,6 +10,7 @@ import type { Vec3 } from '../../../src/core/vector';
 import { curveOf } from '../../../src/sim/build-curve';
 import { decodeScene, encodeScene } from '../../../src/sim/codec';
 import {
+  activeCurveId,
   appendPoint,
   CURVE_VARIANTS,
   deletePoint,
@@ -23,13 +24,20 @@ import {
   setClosed,
   setCurveVariant,
   variantOf,
-} from '../../../src/ui/scene-edits';
+} from '../../../src/sim/curves/edits';
 
 const scene = defaultScene();
 const id = scene.curves[0]!.id;
 const points = scene.curves[0]!.points;
 
 describe('scene edits', () => {
+  it('the toolbar and the editor act on the selected curve, else the first one', () => {
+    const scene = defaultScene();
+    expect(activeCurveId(scene, null)).toBe('curve-1');
+    expect(activeCurveId(scene, 'curve-9')).toBe('curve-1');
+    expect(activeCurveId({ ...scene, curves: [] }, null)).toBeNull();
+  });
+
   it('appends, inserts, moves and deletes points, sharing the untouched parts', () => {
     const appended = appendPoint(scene, id, [9, 0, 9]);
     expect(appended.curves[0]!.points).toEqual([...points, [9, 0, 9]]);

@@ -13,8 +13,8 @@ import {
 } from '../../core/fitting/bspline-fit';
 import { LECTURE_FIT_DEFAULTS, LECTURE_FIT_SAMPLES } from '../../core/fitting/lecture-example';
 import { distance, type Vec3 } from '../../core/vector';
-import type { FitSpec, Scene } from '../../sim/scene';
-import { SCENE_LIMITS } from '../../sim/schema';
+import type { FitSpec, Scene } from '../scene';
+import { SCENE_LIMITS } from '../schema';
 
 export type FitSample = FitSpec['samples'][number];
 

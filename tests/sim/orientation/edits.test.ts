@@ -1,13 +1,7 @@
-// The orientation panel's input parsing and pure scene edits (run in the browser project with
-// the panel's other tests; they need no DOM).
+// The orientation panel's pure scene edits (Node: they need no DOM).
 import { describe, expect, it } from 'vitest';
-import { createCurveSpec, createObject, createScene } from '../../src/sim/default-scene';
-import type { OrientationSpec, Scene } from '../../src/sim/scene';
-import {
-  parseFiniteNumber,
-  parseFiniteNumbers,
-  parseKeyFrame,
-} from '../../src/ui/panels/orientation-input';
+import { createCurveSpec, createObject, createScene } from '../../../src/sim/default-scene';
+import type { OrientationSpec, Scene } from '../../../src/sim/scene';
 import {
   moveKey,
   panelObject,
@@ -16,7 +10,7 @@ import {
   setField,
   setKeyRotation,
   withOrientation,
-} from '../../src/ui/panels/orientation-edit';
+} from '../../../src/sim/orientation/edits';
 
 const Q90: readonly [number, number, number, number] = [Math.SQRT1_2, 0, Math.SQRT1_2, 0];
 const IDENTITY: readonly [number, number, number, number] = [1, 0, 0, 0];
@@ -27,51 +21,6 @@ const spec = (keys: OrientationSpec['keys']): OrientationSpec => ({
   longPath: false,
   keys,
   ghosts: false,
-});
-
-describe('parseFiniteNumber', () => {
-  it('reads decimals, signs, exponents and the typographic minus', () => {
-    expect(parseFiniteNumber(' 12.5 ', 'x')).toEqual({ ok: true, value: 12.5 });
-    expect(parseFiniteNumber('-3', 'x')).toEqual({ ok: true, value: -3 });
-    expect(parseFiniteNumber('\u22122.5', 'x')).toEqual({ ok: true, value: -2.5 });
-    expect(parseFiniteNumber('1e2', 'x')).toEqual({ ok: true, value: 100 });
-    expect(parseFiniteNumber('.5', 'x')).toEqual({ ok: true, value: 0.5 });
-  });
-
-  it.each([
-    ['', 'is empty'],
-    ['   ', 'is empty'],
-    ['NaN', 'must be a number'],
-    ['Infinity', 'must be a number'],
-    ['abc', 'must be a number'],
-    ['1,5', 'must be a number'],
-    ['12px', 'must be a number'],
-    ['1e999', 'too large'],
-  ])('rejects “%s” with a message naming the field', (text, words) => {
-    const result = parseFiniteNumber(text, 'Euler y');
-    expect(result.ok).toBe(false);
-    if (!result.ok) {
-      expect(result.message).toContain('Euler y');
-      expect(result.message).toContain(words);
-    }
-  });
-
-  it('reports the first bad field of several', () => {
-    const result = parseFiniteNumbers([
-      { text: '1', name: 'a' },
-      { text: 'x', name: 'b' },
-      { text: '', name: 'c' },
-    ]);
-    expect(result).toEqual({ ok: false, message: 'b must be a number, got “x”.' });
-  });
-
-  it('accepts only whole key frames on the timeline', () => {
-    expect(parseKeyFrame('30', 120)).toEqual({ ok: true, value: 30 });
-    expect(parseKeyFrame('120', 120)).toEqual({ ok: true, value: 120 });
-    expect(parseKeyFrame('2.5', 120).ok).toBe(false);
-    expect(parseKeyFrame('-1', 120).ok).toBe(false);
-    expect(parseKeyFrame('121', 120).ok).toBe(false);
-  });
 });
 
 describe('orientation edits', () => {

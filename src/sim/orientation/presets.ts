@@ -7,7 +7,7 @@ import { fromAxisAngle } from '../../core/rotation/axis-angle';
 import { multiply, type Quaternion } from '../../core/rotation/quaternion';
 import { degrees, toRadians } from '../../core/units';
 import type { Vec3 } from '../../core/vector';
-import type { OrientationSpec } from '../../sim/scene';
+import type { OrientationSpec } from '../scene';
 
 export interface OrientationPreset {
   readonly id: string;
