@@ -19,10 +19,11 @@
 import { decodeBase64Url, encodeBase64Url } from './base64url';
 import { compact } from './compact';
 import { crc32 } from './crc32';
-import { toJsonText } from './json-text';
+import { nestsDeeperThan, toJsonText } from './json-text';
+import { SCENE_LIMITS } from './limits';
 import { readScene, VERSION_FORMATS } from './migrate';
 import { SCENE_VERSION, type Scene } from './scene';
-import { sceneError, type SceneResult } from './scene-error';
+import { sceneError, type SceneError, type SceneResult } from './scene-error';
 import { validateScene } from './schema';
 
 export type { SceneError, SceneErrorCode } from './scene-error';
@@ -263,6 +264,7 @@ async function decode(text: string): Promise<DecodeResult> {
   let value: unknown;
   try {
     sceneText = new TextDecoder('utf-8', { fatal: true }).decode(inflated.bytes);
+    if (nestsDeeperThan(sceneText, SCENE_LIMITS.nestingDepth)) return tooDeep();
     value = JSON.parse(sceneText);
   } catch (error) {
     return sceneError(
@@ -280,3 +282,11 @@ function cutOff(missing: string): string {
     'Copy the whole link again.'
   );
 }
+
+/** Scene text nested deeper than any scene: refused before JSON.parse recurses into it. */
+export const tooDeep = (): { readonly ok: false; readonly error: SceneError } =>
+  sceneError(
+    'invalid',
+    `The scene is not valid: it nests lists and objects more than ${SCENE_LIMITS.nestingDepth} ` +
+      'levels deep (a Motion Lab scene needs 7).',
+  );

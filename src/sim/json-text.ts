@@ -50,3 +50,37 @@ function write(value: unknown, parts: string[]): void {
       throw new TypeError(`cannot write a ${typeof value} as JSON`);
   }
 }
+
+/**
+ * Whether JSON text nests lists and objects deeper than `maxDepth`, by one linear scan that
+ * skips strings (and the escapes in them). Run before `JSON.parse`, which recurses once per
+ * level: 1 MB of '[' took 146 ms to refuse after parsing, and this scan refuses it at the
+ * 17th character. Invalid JSON is not this function's business: it only counts brackets, so
+ * text it passes may still fail to parse.
+ */
+export function nestsDeeperThan(text: string, maxDepth: number): boolean {
+  let depth = 0;
+  let inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const code = text.charCodeAt(i);
+    if (inString) {
+      if (code === BACKSLASH) i++;
+      else if (code === QUOTE) inString = false;
+    } else if (code === QUOTE) {
+      inString = true;
+    } else if (code === OPEN_BRACKET || code === OPEN_BRACE) {
+      depth++;
+      if (depth > maxDepth) return true;
+    } else if (code === CLOSE_BRACKET || code === CLOSE_BRACE) {
+      depth--;
+    }
+  }
+  return false;
+}
+
+const QUOTE = 0x22;
+const BACKSLASH = 0x5c;
+const OPEN_BRACKET = 0x5b;
+const CLOSE_BRACKET = 0x5d;
+const OPEN_BRACE = 0x7b;
+const CLOSE_BRACE = 0x7d;

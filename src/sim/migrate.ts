@@ -13,7 +13,7 @@
 import { expand, VERSION_1_TEMPLATE, type CompactTemplate } from './compact';
 import { SCENE_VERSION } from './scene';
 import { sceneError, type SceneError, type SceneResult } from './scene-error';
-import { validateScene } from './schema';
+import { precheckCounts, validateScene } from './schema';
 
 export type SceneObject = Readonly<Record<string, unknown>>;
 
@@ -102,6 +102,13 @@ export function migrateScene(
  * against the schema. The one road in for links, storage and lesson files.
  */
 export function readScene(raw: unknown): SceneResult {
+  // Counts first: a list over its cap is refused by its length, before expand copies it.
+  const counted = precheckCounts(raw);
+  if (counted !== null) {
+    return sceneError('invalid', `The scene is not valid: ${counted.message}.`, {
+      path: counted.path,
+    });
+  }
   const migrated = migrateScene(raw);
   if (!migrated.ok) return migrated;
   const validated = validateScene(migrated.value);

@@ -6,7 +6,9 @@
  * falls back to the default scene with a message.
  */
 import { defaultScene } from './default-scene';
-import { toJsonText } from './json-text';
+import { tooDeep } from './codec';
+import { nestsDeeperThan, toJsonText } from './json-text';
+import { SCENE_LIMITS } from './limits';
 import { readScene } from './migrate';
 import type { Scene } from './scene';
 import type { SceneError } from './scene-error';
@@ -73,6 +75,13 @@ export function loadLastGoodScene(storage: SceneStorage, key = LAST_GOOD_SCENE_K
       message: 'The saved scene is too large to open.',
     };
     return fallback(error, `${error.message} Opened the default scene.`);
+  }
+  if (nestsDeeperThan(text, SCENE_LIMITS.nestingDepth)) {
+    const error = tooDeep().error;
+    return fallback(
+      error,
+      `The saved scene could not be opened: ${error.message} Opened the default scene.`,
+    );
   }
   let value: unknown;
   try {

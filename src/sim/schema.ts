@@ -17,36 +17,10 @@
 import * as v from 'valibot';
 import type { Scene } from './scene';
 import { SCENE_VERSION } from './scene';
+import { canBeSingleBezier, SCENE_LIMITS } from './limits';
 
-/** Caps of every count and range in a scene. The UI uses them for its own input limits. */
-export const SCENE_LIMITS = {
-  curves: 32,
-  pointsPerCurve: 1000,
-  objects: 128,
-  speedKeys: 1000,
-  orientationKeys: 1000,
-  fitSamples: 2000,
-  fitControlPoints: 1000,
-  beads: 2000,
-  titleCharacters: 200,
-  nameCharacters: 200,
-  notesCharacters: 5000,
-  fpsMin: 1,
-  fpsMax: 240,
-  framesMin: 1,
-  framesMax: 100_000,
-  orderMin: 2,
-  orderMax: 10,
-  /**
-   * |coordinate| bound in scene units. Far beyond any drawn scene, and small enough that squared
-   * lengths and sums of many of them stay far from overflow (1e12 · 1e3 ≪ 1.8e308).
-   */
-  coordinate: 1e6,
-  /** |v| bound of a speed key (path fractions per timeline): a key 1e6 times the mean speed. */
-  speedKeyVelocity: 1e6,
-  /** |y| bound of a CSS cubic-bezier control point; CSS allows any y, no ease needs more. */
-  cssBezierY: 1e3,
-} as const;
+/** Caps of every count and range in a scene, with their reasons: limits.ts. */
+export { SCENE_LIMITS } from './limits';
 
 /**
  * A quaternion whose norm is within this of 1 is renormalized on load; beyond it the key is
@@ -161,6 +135,19 @@ export const CurveSpecSchema = v.pipe(
       v.readonly(),
     ),
     bezier: v.pipe(object({ mode: oneOf(['single', 'piecewise-cubic']) }), v.readonly()),
+  }),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const curve = dataset.value;
+    if (curve.type === 'bezier' && curve.bezier.mode === 'single' && !canBeSingleBezier(curve)) {
+      addIssue({
+        message:
+          `must be 'piecewise-cubic' for a curve of ${curve.points.length} points (one Bézier ` +
+          `curve may have at most ${L.singleBezierPoints} points, degree ` +
+          `${L.singleBezierPoints - 1})`,
+        path: [objectItem(curve, 'bezier'), objectItem(curve.bezier, 'mode')],
+      });
+    }
   }),
   v.readonly(),
 );
@@ -310,6 +297,18 @@ export const FitSpecSchema = v.pipe(
     controlPoints: integerIn(L.orderMin, L.fitControlPoints),
     solver: oneOf(['normal-equations', 'qr']),
   }),
+  v.rawCheck(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const fit = dataset.value;
+    if (fit.samples.length * fit.controlPoints ** 2 > L.fitWork) {
+      addIssue({
+        message:
+          `must be at most ${Math.floor(Math.sqrt(L.fitWork / Math.max(1, fit.samples.length)))} ` +
+          `for ${fit.samples.length} samples (samples × control points² at most ${L.fitWork})`,
+        path: [objectItem(fit, 'controlPoints')],
+      });
+    }
+  }),
   v.readonly(),
 );
 
@@ -447,12 +446,92 @@ function describeIssue(issue: v.BaseIssue<unknown>): ValidationIssue {
   return { path, message: path === '' ? `The scene ${sentence}` : `${path} ${sentence}` };
 }
 
+const lengthOf = (value: unknown): number => (Array.isArray(value) ? value.length : 0);
+const field = (value: unknown, key: string): unknown =>
+  typeof value === 'object' && value !== null && !Array.isArray(value)
+    ? (value as Record<string, unknown>)[key]
+    : undefined;
+
+/**
+ * The caps on counts, checked on the raw value before any item is validated or copied: each list
+ * is refused by its length alone, totals by one pass over the (already capped) outer lists. Cost
+ * O(curves + objects), whatever the lists hold. Non-lists are left for the schema to name.
+ * Runs first in `validateScene` and `readScene` (before migration copies anything).
+ */
+export function precheckCounts(value: unknown): ValidationIssue | null {
+  const over = (path: string, max: number, what: string): ValidationIssue => ({
+    path,
+    message: `${path} must have at most ${max} ${what}`,
+  });
+  const curves = field(value, 'curves');
+  if (lengthOf(curves) > L.curves) return over('curves', L.curves, 'curves');
+  let points = 0;
+  let tangents = 0;
+  if (Array.isArray(curves)) {
+    for (let i = 0; i < curves.length; i++) {
+      const curve: unknown = curves[i];
+      const count = lengthOf(field(curve, 'points'));
+      if (count > L.pointsPerCurve) {
+        return over(`curves[${i}].points`, L.pointsPerCurve, 'points');
+      }
+      const tangentCount = lengthOf(field(curve, 'tangents'));
+      if (tangentCount > L.pointsPerCurve) {
+        return over(`curves[${i}].tangents`, L.pointsPerCurve, 'tangents');
+      }
+      points += count;
+      tangents += tangentCount;
+    }
+  }
+  if (points > L.totalPoints) {
+    return {
+      path: 'curves',
+      message:
+        `curves must have at most ${L.totalPoints} points in all (they have ${points}; ` +
+        'more would take too long to draw)',
+    };
+  }
+  if (tangents > L.totalPoints) {
+    return {
+      path: 'curves',
+      message: `curves must have at most ${L.totalPoints} tangents in all (they have ${tangents})`,
+    };
+  }
+  const objects = field(value, 'objects');
+  if (lengthOf(objects) > L.objects) return over('objects', L.objects, 'objects');
+  let keys = 0;
+  if (Array.isArray(objects)) {
+    for (let i = 0; i < objects.length; i++) {
+      const object: unknown = objects[i];
+      const speedKeys = lengthOf(field(field(object, 'speed'), 'keys'));
+      if (speedKeys > L.speedKeys) return over(`objects[${i}].speed.keys`, L.speedKeys, 'keys');
+      const orientationKeys = lengthOf(field(field(object, 'orientation'), 'keys'));
+      if (orientationKeys > L.orientationKeys) {
+        return over(`objects[${i}].orientation.keys`, L.orientationKeys, 'keys');
+      }
+      keys += speedKeys + orientationKeys;
+    }
+  }
+  if (keys > L.totalKeys) {
+    return {
+      path: 'objects',
+      message:
+        `objects must have at most ${L.totalKeys} speed and orientation keys in all (they have ` +
+        `${keys}; more would take too long to evaluate)`,
+    };
+  }
+  const samples = lengthOf(field(field(value, 'fit'), 'samples'));
+  if (samples > L.fitSamples) return over('fit.samples', L.fitSamples, 'samples');
+  return null;
+}
+
 /**
  * Check a value of the current version against the schema. The first issue is enough to say
  * what is wrong, so validation stops there (a hostile 100 000-item list costs one pass, not
  * 100 000 messages). Versions are the business of `migrate.ts`, which runs first.
  */
 export function validateScene(value: unknown): ValidationResult {
+  const counted = precheckCounts(value);
+  if (counted !== null) return { ok: false, issues: [counted] };
   const result = v.safeParse(SceneSchema, value, { abortEarly: true });
   if (result.success) return { ok: true, scene: result.output };
   const [first, ...rest] = result.issues;

@@ -207,6 +207,34 @@ describe('decodeScene on broken links', () => {
     );
   });
 
+  it('1 MB of nested "[": invalid, refused by the nesting pre-scan before JSON.parse', async () => {
+    await expectError(await linkOf('['.repeat(1_000_000)), 'invalid', /more than 16 levels deep/);
+    // Valid JSON nested 17 deep (parses fine, but no scene nests so deep): the same refusal.
+    const deep = '['.repeat(17) + ']'.repeat(17);
+    await expectError(await linkOf(deep), 'invalid', /more than 16 levels deep/);
+    // 16 deep is left to the schema, which names what is wrong.
+    await expectError(
+      await linkOf('['.repeat(16) + ']'.repeat(16)),
+      'invalid',
+      /must be an object/,
+    );
+  });
+
+  it('130,000 points and 27,000 curves: invalid, naming the cap (counted before any item)', async () => {
+    const base = defaultScene();
+    const points = Array(130_000).fill(0);
+    await expectError(
+      await linkOf({ ...base, curves: [{ ...base.curves[0]!, points }] }),
+      'invalid',
+      'curves[0].points must have at most 1000 points',
+    );
+    await expectError(
+      await linkOf({ ...base, curves: Array(27_000).fill(0) }),
+      'invalid',
+      'curves must have at most 32 curves',
+    );
+  });
+
   it('text that is not JSON, and bytes that are not UTF-8: not-json', async () => {
     await expectError(await linkOf('{"version": 1, '), 'not-json');
     await expectError(await linkOf('alert(1)'), 'not-json');

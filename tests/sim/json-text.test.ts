@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { toJsonText } from '../../src/sim/json-text';
+import { nestsDeeperThan, toJsonText } from '../../src/sim/json-text';
 
 describe('toJsonText', () => {
   it('writes what JSON.stringify writes, except −0', () => {
@@ -30,5 +30,39 @@ describe('toJsonText', () => {
     expect(() => toJsonText([Infinity])).toThrow(TypeError);
     expect(() => toJsonText(() => 1)).toThrow(TypeError);
     expect(() => toJsonText(1n)).toThrow(TypeError);
+  });
+});
+
+describe('nestsDeeperThan', () => {
+  it('counts lists and objects, not brackets inside strings or after escapes', () => {
+    expect(nestsDeeperThan('[[[]]]', 3)).toBe(false);
+    expect(nestsDeeperThan('[[[[]]]]', 3)).toBe(true);
+    expect(nestsDeeperThan('{"a":{"b":[1]}}', 3)).toBe(false);
+    expect(nestsDeeperThan('{"a":{"b":[{}]}}', 3)).toBe(true);
+    expect(nestsDeeperThan('["[[[[[[", "\\"]', 1)).toBe(false);
+    expect(nestsDeeperThan('["\\"[[[[", 1]', 1)).toBe(false);
+    expect(nestsDeeperThan('["\\\\", [[[]]]]', 3)).toBe(true);
+  });
+
+  it('agrees with the depth of JSON.stringify output of random nested values', () => {
+    const depth = (value: unknown): number =>
+      typeof value === 'object' && value !== null
+        ? 1 + Math.max(0, ...Object.values(value).map(depth))
+        : 0;
+    fc.assert(
+      fc.property(fc.jsonValue({ maxDepth: 6 }), (value) => {
+        const text = JSON.stringify(value);
+        const d = depth(value);
+        expect(nestsDeeperThan(text, d)).toBe(false);
+        if (d > 0) expect(nestsDeeperThan(text, d - 1)).toBe(true);
+      }),
+      { seed: 13, numRuns: 500 },
+    );
+  });
+
+  it('refuses 1 MB of "[" and passes exactly the limit', () => {
+    expect(nestsDeeperThan('['.repeat(1_000_000), 16)).toBe(true);
+    expect(nestsDeeperThan('['.repeat(16) + ']'.repeat(16), 16)).toBe(false);
+    expect(nestsDeeperThan('['.repeat(17) + ']'.repeat(17), 16)).toBe(true);
   });
 });

@@ -99,6 +99,29 @@ describe('readScene', () => {
     expect(readScene({ ...compact, notes: scene.notes })).toEqual({ ok: true, scene });
   });
 
+  it('refuses a list over its cap before expanding it (27,000 compact curves are never copied)', () => {
+    const scene = defaultScene();
+    let reads = 0;
+    const curves = new Array(27_000);
+    for (let i = 0; i < curves.length; i++) {
+      Object.defineProperty(curves, i, {
+        get() {
+          reads++;
+          return scene.curves[0];
+        },
+      });
+    }
+    expect(readScene({ ...scene, curves })).toEqual({
+      ok: false,
+      error: {
+        code: 'invalid',
+        path: 'curves',
+        message: 'The scene is not valid: curves must have at most 32 curves.',
+      },
+    });
+    expect(reads).toBe(0);
+  });
+
   it('names the field of a schema error', () => {
     const scene = defaultScene();
     const result = readScene({ ...scene, timeline: { ...scene.timeline, fps: 'fast' } });

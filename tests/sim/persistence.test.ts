@@ -101,6 +101,16 @@ describe('last good scene', () => {
     expect(!result.ok && result.error?.code).toBe('too-large');
   });
 
+  it('a deeply nested store is refused by the pre-scan, not parsed', () => {
+    const storage = memoryStorage({ [LAST_GOOD_SCENE_KEY]: '['.repeat(500_000) });
+    const result = loadLastGoodScene(storage);
+    expect(result.ok).toBe(false);
+    expect(!result.ok && result.error?.code).toBe('invalid');
+    expect(!result.ok && result.message).toMatch(
+      /more than 16 levels deep.*Opened the default scene/,
+    );
+  });
+
   it('a blocked or full storage never throws', () => {
     expect(saveLastGoodScene(throwing, defaultScene())).toBe(false);
     const result = loadLastGoodScene(throwing);

@@ -1,8 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { defaultScene, sampleScenes } from '../../src/sim/default-scene';
+import { canBeSingleBezier, singleBezierMessage } from '../../src/sim/limits';
 import type { Scene } from '../../src/sim/scene';
 import {
   formatPath,
+  precheckCounts,
   QUATERNION_NORM_TOLERANCE,
   SCENE_LIMITS,
   validateScene,
@@ -263,6 +265,95 @@ describe('formatPath', () => {
       'curves[0].points[3][1]',
     );
     expect(formatPath(undefined)).toBe('');
+  });
+});
+
+describe('validateScene: cheap refusals (counts before items)', () => {
+  it('a list over its cap is refused by its length, before its items are read', () => {
+    // Items that are not points: were they validated first, the message would name points[0].
+    expect(firstMessage(withCurve({ points: Array(130_000).fill('x') }))).toBe(
+      'curves[0].points must have at most 1000 points',
+    );
+    expect(firstMessage({ ...base, curves: Array(27_000).fill('x') })).toBe(
+      'curves must have at most 32 curves',
+    );
+    expect(firstMessage({ ...base, objects: Array(200).fill(null) })).toBe(
+      'objects must have at most 128 objects',
+    );
+    expect(firstMessage(withObject({ orientation: { keys: Array(1001).fill(0) } }))).toBe(
+      'objects[0].orientation.keys must have at most 1000 keys',
+    );
+    expect(firstMessage({ ...base, fit: { samples: Array(2001).fill(0) } })).toBe(
+      'fit.samples must have at most 2000 samples',
+    );
+  });
+
+  it('precheckCounts reads no item of a capped list (a getter on every item is never called)', () => {
+    let reads = 0;
+    const points = new Array(1001);
+    for (let i = 0; i < points.length; i++) {
+      Object.defineProperty(points, i, {
+        get() {
+          reads++;
+          return [0, 0, 0];
+        },
+      });
+    }
+    expect(precheckCounts(withCurve({ points }))?.path).toBe('curves[0].points');
+    expect(reads).toBe(0);
+  });
+
+  it('points of all curves together: at most SCENE_LIMITS.totalPoints, naming the cap', () => {
+    const curves = Array.from({ length: 5 }, (_, i) => ({
+      ...base.curves[0]!,
+      id: i === 0 ? base.curves[0]!.id : `c${i}`,
+      points: Array(1000).fill([0, 0, 0]),
+    }));
+    expect(SCENE_LIMITS.totalPoints).toBe(4000);
+    expect(firstMessage({ ...base, curves })).toBe(
+      'curves must have at most 4000 points in all (they have 5000; more would take too long to draw)',
+    );
+    expect(firstMessage({ ...base, curves: curves.slice(0, 4) })).toBe('valid');
+  });
+
+  it('keys of all objects together: at most SCENE_LIMITS.totalKeys', () => {
+    const keys = Array.from({ length: 1000 }, (_, i) => ({ t: i / 999, s: i / 999, v: null }));
+    const objects = Array.from({ length: 5 }, (_, i) => ({
+      ...base.objects[0]!,
+      id: `o${i}`,
+      speed: { kind: 'keys', keys, monotone: false },
+    }));
+    expect(firstMessage({ ...base, objects })).toMatch(
+      /^objects must have at most 4000 speed and orientation keys in all \(they have 5000/,
+    );
+    expect(firstMessage({ ...base, objects: objects.slice(0, 4) })).toBe('valid');
+  });
+
+  it('one Bézier curve of more than singleBezierPoints points: refused at bezier.mode', () => {
+    const points = (n: number) => Array.from({ length: n }, (_, i) => [i, 0, 0]);
+    const single = { type: 'bezier', bezier: { mode: 'single' } };
+    expect(firstMessage(withCurve({ ...single, points: points(41) }))).toBe('valid');
+    expect(firstMessage(withCurve({ ...single, points: points(42) }))).toBe(
+      "curves[0].bezier.mode must be 'piecewise-cubic' for a curve of 42 points (one Bézier " +
+        'curve may have at most 41 points, degree 40)',
+    );
+    expect(
+      firstMessage(
+        withCurve({ type: 'bezier', bezier: { mode: 'piecewise-cubic' }, points: points(1000) }),
+      ),
+    ).toBe('valid');
+    expect(canBeSingleBezier({ points: points(41) })).toBe(true);
+    expect(canBeSingleBezier({ points: points(42) })).toBe(false);
+    expect(singleBezierMessage(42)).toMatch(/degree 41.*at most 41 points/);
+  });
+
+  it('a fit over samples × controlPoints² = fitWork: refused at fit.controlPoints, naming the largest', () => {
+    const samples = Array.from({ length: 2000 }, (_, j) => ({ t: j, p: [j, 0, 0] }));
+    const fit = { samples, order: 4, controlPoints: 200, solver: 'qr' };
+    expect(firstMessage({ ...base, fit })).toBe('valid');
+    expect(firstMessage({ ...base, fit: { ...fit, controlPoints: 201 } })).toBe(
+      'fit.controlPoints must be at most 200',
+    );
   });
 });
 

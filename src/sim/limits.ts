@@ -1,0 +1,99 @@
+/**
+ * Every cap of a scene in one place, each with the reason for its value. The schema (schema.ts)
+ * enforces them, the UI reads them for its own input limits, and `precheckCounts` refuses a list
+ * over its cap before a single item is validated (a hostile 130 000-point list costs a length
+ * check, not 130 000 item checks).
+ *
+ * The caps are a work budget: every valid scene must open with its first frame within 3 s on a
+ * 2-core machine with software WebGL, and no main-thread task after it may take over 200 ms
+ * (issue 13). The costs quoted were measured with `npm run bench -- limits` (bench/limits.ts,
+ * Node 20 on this machine; the same code runs in Chromium at about the same speed); the
+ * end-to-end figures of the largest scene each cap allows are in bench/results/limits.json.
+ */
+
+export const SCENE_LIMITS = {
+  curves: 32,
+  /**
+   * Points of one curve. The costliest family, Catmull–Rom, builds the arc-length table of 1,000
+   * points in ~70 ms and draws its 8,192 line samples in ~10 ms: one edit of such a curve (a
+   * drag step) stays well under the 200 ms task budget.
+   */
+  pointsPerCurve: 1000,
+  /**
+   * Points of all curves together. 32 curves of 1,000 points took 9.5–14.9 s to a first frame
+   * (one 5–8.8 s task); the first frame builds every curve (~80 ms per 1,000 Catmull–Rom points
+   * in Node, about twice that with the line geometry in Chromium), so 4,000 points keep it near
+   * 1 s above the empty page's ~1.5 s.
+   */
+  totalPoints: 4000,
+  /**
+   * Control points of a curve drawn as one Bézier (mode 'single', degree = points − 1). De
+   * Casteljau costs O(n²) per point and the line takes 48 samples per segment, so drawing costs
+   * O(n³): degree 40 measured 12 ms (line) + 2 ms (arc length), degree 80 already 95 ms, degree
+   * 999 froze the tab (8.2 s for its arc length alone). 41 points (degree 40) keeps a drag at
+   * ≥ 60 edits per second; above it the curve must be piecewise cubic (`canBeSingleBezier`).
+   */
+  singleBezierPoints: 41,
+  objects: 128,
+  speedKeys: 1000,
+  orientationKeys: 1000,
+  /**
+   * Speed and orientation keys of all objects together. 128 objects × 60 keys with trails
+   * started in 3.8 s with a 2.3 s task; 4,000 keys in all bounds the per-frame key searches and
+   * the trail evaluation (every object at every frame) to the measured budget.
+   */
+  totalKeys: 4000,
+  fitSamples: 2000,
+  /**
+   * Control points of a fit. Householder QR of the m × n design matrix costs ≈ 2mn² flops, and
+   * the condition estimate O(n²) (conditionEstimate.ts); 2,000 samples × 1,000 control points
+   * took 65 s with the full SVD. 2,000 × 200 (QR 1.6·10⁸ flops) measured ~0.3 s: run in the
+   * worker (src/sim/work), never on the main thread, and `fitWork` below bounds it.
+   */
+  fitControlPoints: 200,
+  /**
+   * samples × controlPoints² of a fit (the QR's flop count over 2). 2,000 × 200² = 8·10⁷.
+   */
+  fitWork: 8e7,
+  beads: 2000,
+  titleCharacters: 200,
+  nameCharacters: 200,
+  notesCharacters: 5000,
+  fpsMin: 1,
+  fpsMax: 240,
+  framesMin: 1,
+  framesMax: 100_000,
+  orderMin: 2,
+  orderMax: 10,
+  /**
+   * |coordinate| bound in scene units. Far beyond any drawn scene, and small enough that squared
+   * lengths and sums of many of them stay far from overflow (1e12 · 1e3 ≪ 1.8e308).
+   */
+  coordinate: 1e6,
+  /** |v| bound of a speed key (path fractions per timeline): a key 1e6 times the mean speed. */
+  speedKeyVelocity: 1e6,
+  /** |y| bound of a CSS cubic-bezier control point; CSS allows any y, no ease needs more. */
+  cssBezierY: 1e3,
+  /**
+   * Deepest nesting of lists and objects in scene text. A valid scene nests 7 deep (scene →
+   * objects → object → orientation → keys → key → q); 16 leaves room for later versions, and a
+   * linear pre-scan refuses 1 MB of '[' before JSON.parse recurses into it.
+   */
+  nestingDepth: 16,
+} as const;
+
+export type SceneLimits = typeof SCENE_LIMITS;
+
+/**
+ * Whether a curve of `points` control points may be drawn as one Bézier (mode 'single'). The UI
+ * calls this before offering or applying "Bézier (one curve)" and, when false, keeps or switches
+ * to piecewise cubic with `singleBezierMessage(points)`.
+ */
+export const canBeSingleBezier = (spec: { readonly points: readonly unknown[] }): boolean =>
+  spec.points.length <= SCENE_LIMITS.singleBezierPoints;
+
+/** The sentence to show when a curve is too long for one Bézier. */
+export const singleBezierMessage = (points: number): string =>
+  `One Bézier curve of ${points} points would have degree ${points - 1}; at most ` +
+  `${SCENE_LIMITS.singleBezierPoints} points (degree ${SCENE_LIMITS.singleBezierPoints - 1}) ` +
+  'draw at interactive speed. Use piecewise cubic Bézier for longer curves.';
