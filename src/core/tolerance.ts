@@ -93,3 +93,75 @@ export const LEAST_SQUARES_MAX_CONDITION = 1e13;
  * pure noise (lerp through the zero quaternion, |ω| ~ 1e-17/|q|) would be refined without end.
  */
 export const ANGLE_TURNED_ABSOLUTE_TOLERANCE = 1e-15;
+
+// ---------------------------------------------------------------------------------------------
+// Frames along a curve and cameras (core/frames, core/camera).
+
+/**
+ * The Frenet frame counts as undefined where the curvature times the curve's length,
+ * κ·L = |P′ × P″|·L / |P′|³, is below this (dimensionless). On a straight run P′ × P″ is pure
+ * round-off, ≈ ε·|P′||P″|, so κL ≈ 1e-16 there; at the threshold the binormal's direction carries
+ * a round-off error of ≈ ε/1e-8 ≈ 1e-8 rad, the most a frame can lose before it is noise.
+ */
+export const FRENET_RELATIVE_CURVATURE = 1e-8;
+
+/**
+ * A tangent is missing where the speed |P′| is below this fraction of the mean speed L (u runs
+ * over [0, 1], so L is the mean of |P′|): the same threshold as `RELATIVE_SPEED_ZERO`, kept
+ * separate because the frames also need it for curves of length 0 (then every speed counts as 0).
+ */
+export const FRAME_RELATIVE_SPEED_ZERO = 1e-12;
+
+/**
+ * Two unit vectors count as parallel (an up vector along the tangent, a view along the up) where
+ * the sine of their angle is below this. The frame built from their cross product would carry a
+ * round-off error of ≈ ε/sin ≈ 1e-7 rad at the threshold: still a usable frame, but one that a
+ * tiny move can spin; below it the previous roll is kept.
+ */
+export const PARALLEL_UNIT_VECTORS_SINE = 1e-9;
+
+/**
+ * The left limit of the curvature vector at an inner breakpoint u_b is taken at u_b − 1e-9 (the
+ * curves return right-sided derivatives at a joint). The curvature vector is smooth inside a
+ * segment, so the offset adds an error ≈ 1e-9·|dK/du|, far below any jump worth showing.
+ */
+export const BREAKPOINT_LEFT_OFFSET = 1e-9;
+
+/**
+ * A jump |K⁺ − K⁻| of the curvature vector at a breakpoint is reported where it exceeds this
+ * fraction of 1/L (a dimensionless κL of 1e-6): above the 1e-9 error of the left limit by three
+ * orders, far below a switch the eye can see.
+ */
+export const CURVATURE_JUMP_RELATIVE = 1e-6;
+
+/**
+ * A camera's center of interest closer to the camera than this fraction of the scene's size
+ * (passed by the caller, 1 by default) leaves no view direction: the previous view is kept.
+ */
+export const CENTER_OF_INTEREST_RELATIVE_DISTANCE = 1e-9;
+
+// ---------------------------------------------------------------------------------------------
+// Inbetweening (core/inbetween): key shapes, alignment, Reeves's moving points.
+// ---------------------------------------------------------------------------------------------
+
+/**
+ * Two alignment costs closer than this fraction of Σ|a|² + Σ|b|² are a tie (the earlier
+ * candidate is kept). The FFT computes the costs to ≈ ε·log₂(size)·(Σ|a|² + Σ|b|²), about
+ * 3e-15 for 1,000 points; 1e-10 keeps a regular polygon's equal offsets from flickering between
+ * runs of nearly equal round-off, and is far below any difference a user could see.
+ */
+export const ALIGNMENT_TIE_RELATIVE = 1e-10;
+
+/**
+ * Arc-length fractions of moving points (and their distance to a shape's ends) closer than this
+ * count as the same place on a key shape: 1e-12 is ~100× the parametrization's u error, so a
+ * point set exactly at an end, or two set at one place, are recognized as such.
+ */
+export const MOVING_POINT_FRACTION_TOLERANCE = 1e-12;
+
+/**
+ * A cross product |d₁ × d₂| below this fraction of |d₁|·|d₂| makes two segments parallel in the
+ * self-intersection test (sin of the angle between them ≈ 1e-12: an intersection parameter would
+ * carry no correct digit); parallel segments are then tested for a collinear overlap.
+ */
+export const SEGMENT_PARALLEL_SINE = 1e-12;

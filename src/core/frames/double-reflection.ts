@@ -1,0 +1,102 @@
+/**
+ * The rotation-minimizing frame by double reflection (W. Wang, B. Jüttler, D. Zheng, Y. Liu,
+ * "Computation of rotation minimizing frames", ACM Transactions on Graphics 27(1), 2008, Algorithm
+ * in §4): from sample i to i + 1 the reference vector rᵢ is reflected in the bisecting plane of
+ * xᵢ and xᵢ₊₁ (reflection H₁ along v₁ = xᵢ₊₁ − xᵢ), then in the plane that takes the reflected
+ * tangent onto Tᵢ₊₁ (H₂ along v₂ = Tᵢ₊₁ − H₁Tᵢ):
+ *
+ *   r_L = rᵢ − (2/c₁)(v₁·rᵢ) v₁,  t_L = Tᵢ − (2/c₁)(v₁·Tᵢ) v₁,  c₁ = v₁·v₁
+ *   rᵢ₊₁ = r_L − (2/c₂)(v₂·r_L) v₂,  c₂ = v₂·v₂.
+ *
+ * A rotation-minimizing frame has no angular velocity about the tangent (Bishop 1975): the normal
+ * turns only as much as the tangent forces it to. Error: O(h⁴) globally for steps h of arc length
+ * with exact tangents (the paper's Theorem; measured ≈ 4.0 on a helix against its closed form,
+ * tests/core/frames/convergence.test.ts). Exact on a straight line (both reflections fix r).
+ * Each step is a product of two reflections, so it is an exact rotation up to round-off: the
+ * frames stay orthonormal (measured drift ≲ 1e-15 after 10⁴ steps), and running the samples
+ * backwards undoes every step (H₁ is its own inverse and the backward H₂ is H₁H₂H₁).
+ */
+import { cross, type Vec3 } from '../vector';
+import type { Frame } from './frame';
+import { startNormal } from './rotation-method';
+
+/**
+ * One double-reflection step: the reference vector at (x₁, T₁) from r₀ at (x₀, T₀). T₀, T₁ unit.
+ * Degenerate steps: x₁ = x₀ (a repeated sample) skips the first reflection; T₁ = H₁T₀ skips the
+ * second (both then are the identity, the paper's limit).
+ */
+export function doubleReflectionStep(
+  position0: Vec3,
+  tangent0: Vec3,
+  reference0: Vec3,
+  position1: Vec3,
+  tangent1: Vec3,
+): Vec3 {
+  const v1x = position1[0] - position0[0];
+  const v1y = position1[1] - position0[1];
+  const v1z = position1[2] - position0[2];
+  const c1 = v1x * v1x + v1y * v1y + v1z * v1z;
+  let rx = reference0[0];
+  let ry = reference0[1];
+  let rz = reference0[2];
+  let tx = tangent0[0];
+  let ty = tangent0[1];
+  let tz = tangent0[2];
+  if (c1 > 0) {
+    const kr = (2 / c1) * (v1x * rx + v1y * ry + v1z * rz);
+    rx -= kr * v1x;
+    ry -= kr * v1y;
+    rz -= kr * v1z;
+    const kt = (2 / c1) * (v1x * tx + v1y * ty + v1z * tz);
+    tx -= kt * v1x;
+    ty -= kt * v1y;
+    tz -= kt * v1z;
+  }
+  const v2x = tangent1[0] - tx;
+  const v2y = tangent1[1] - ty;
+  const v2z = tangent1[2] - tz;
+  const c2 = v2x * v2x + v2y * v2y + v2z * v2z;
+  if (c2 > 0) {
+    const k = (2 / c2) * (v2x * rx + v2y * ry + v2z * rz);
+    rx -= k * v2x;
+    ry -= k * v2y;
+    rz -= k * v2z;
+  }
+  return [rx, ry, rz];
+}
+
+/**
+ * Rotation-minimizing frames by double reflection at the samples (`positions[i]`, unit
+ * `tangents[i]`), in path order. The first normal is `initialNormal` made perpendicular to T₀
+ * (default `perpendicularNormal(T₀)`, the same start as three.js and the rotation method).
+ * Binormal Bᵢ = Tᵢ × rᵢ. Both lists must have the same length (RangeError otherwise).
+ */
+export function doubleReflectionFrames(
+  positions: readonly Vec3[],
+  tangents: readonly Vec3[],
+  initialNormal?: Vec3,
+): Frame[] {
+  if (positions.length !== tangents.length) {
+    throw new RangeError(
+      `positions and tangents differ in length (${positions.length} and ${tangents.length})`,
+    );
+  }
+  if (tangents.length === 0) return [];
+  const first = tangents[0] as Vec3;
+  let reference = startNormal(first, initialNormal);
+  const frames: Frame[] = [
+    { tangent: first, normal: reference, binormal: cross(first, reference) },
+  ];
+  for (let i = 1; i < tangents.length; i++) {
+    const tangent = tangents[i] as Vec3;
+    reference = doubleReflectionStep(
+      positions[i - 1] as Vec3,
+      tangents[i - 1] as Vec3,
+      reference,
+      positions[i] as Vec3,
+      tangent,
+    );
+    frames.push({ tangent, normal: reference, binormal: cross(tangent, reference) });
+  }
+  return frames;
+}
