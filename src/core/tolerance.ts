@@ -165,3 +165,12 @@ export const MOVING_POINT_FRACTION_TOLERANCE = 1e-12;
  * carry no correct digit); parallel segments are then tested for a collinear overlap.
  */
 export const SEGMENT_PARALLEL_SINE = 1e-12;
+
+// ── Smoothing (core/smoothing) ──────────────────────────────────────────────────────────────
+
+/**
+ * A kernel shrunk to the samples inside the data ('shrink' and 'fixed' end modes) is
+ * renormalized by the sum of its remaining weights; below this the sum carries no digit of a
+ * kernel summing to 1 (a signed kernel whose in-range taps cancel) and the input sample is kept.
+ */
+export const KERNEL_WEIGHT_SUM_FLOOR = 1e-12;
