@@ -21,7 +21,12 @@ import { fixKeySigns } from './key-signs';
 import { lerpUnchecked } from './lerp';
 import { nlerpUnchecked } from './nlerp';
 import type { OrientationCurve, Side } from './orientation-curve';
-import { requireFiniteQuaternion, type Quaternion } from './quaternion';
+import {
+  IDENTITY,
+  normalizeQuaternionOr,
+  requireFiniteQuaternion,
+  type Quaternion,
+} from './quaternion';
 import { bezierControls, quaternionBezierWithDerivative } from './quaternion-bezier';
 import { slerpArc, slerpArcAngularVelocity } from './slerp';
 import { squadControls, squadWithDerivative } from './squad';
@@ -89,7 +94,7 @@ export function createKeyInterpolator(
     if (last !== undefined && last.time === key.time) merged[merged.length - 1] = key;
     else merged.push(key);
   }
-  if (merged.length === 0) merged.push({ time: 0, q: [1, 0, 0, 0] });
+  if (merged.length === 0) merged.push({ time: 0, q: IDENTITY });
   const times = merged.map((key) => key.time);
   const quaternions = fixKeySigns(
     merged.map((key) => unitKey(key.q)),
@@ -109,12 +114,14 @@ export function createKeyInterpolator(
   };
 }
 
-/** q itself when unit to a few ulps, else q/|q|; the zero quaternion (no direction) → identity. */
+/**
+ * q itself when unit to a few ulps, else `normalizeQuaternionOr(q, IDENTITY)`: a zero key has no
+ * direction and no neighbour to borrow one from, so it stands for the identity.
+ */
 function unitKey(q: Quaternion): Quaternion {
   const length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (Math.abs(length - 1) <= 8 * Number.EPSILON) return q;
-  if (length === 0) return [1, 0, 0, 0];
-  return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
+  return normalizeQuaternionOr(q, IDENTITY);
 }
 
 /** A per-segment evaluation: the rotation's quaternion and ω per unit of the segment's h. */
@@ -251,6 +258,24 @@ export function interpolateKeys(
   options: InterpolationOptions = {},
 ): Quaternion {
   return cachedInterpolator(keys, method, options).at(requireFinite(time, 'time'));
+}
+
+/**
+ * The rotation `interpolateKeys` stands for at `time`, always a unit quaternion: what an object
+ * is drawn with. For 'lerp' that is its chord normalized, which is exactly nlerp (the same
+ * rotation path, the same angular velocity, so also under `constantAngularSpeed`), with nlerp's
+ * fallback where the chord passes through 0 (two equal keys the long way round: the segment's
+ * first key, see `normalizeQuaternionOr`). The other methods are unit already (to a few ulps) and
+ * are returned as `interpolateKeys` gives them. The raw lerp chord stays in `interpolateKeys`,
+ * for the ghosts that show how lerp leaves the sphere.
+ */
+export function rotationOfKeys(
+  keys: readonly QuaternionKey[],
+  time: number,
+  method: InterpolationMethod,
+  options: InterpolationOptions = {},
+): Quaternion {
+  return interpolateKeys(keys, time, method === 'lerp' ? 'nlerp' : method, options);
 }
 
 /** The world-frame angular velocity of `interpolateKeys` at `time` (radians per unit of time). */

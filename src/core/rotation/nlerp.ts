@@ -4,7 +4,7 @@
  * angles (fastest in the middle): the projection of a uniformly traversed chord onto the arc.
  */
 import { requireFinite } from '../errors';
-import { requireFiniteQuaternion, type Quaternion } from './quaternion';
+import { normalizeQuaternionOr, requireFiniteQuaternion, type Quaternion } from './quaternion';
 import { lerpUnchecked } from './lerp';
 import { alignForPathUnchecked, type PathOptions } from './shortest-path';
 
@@ -13,7 +13,8 @@ import { alignForPathUnchecked, type PathOptions } from './shortest-path';
  * u = 1 (q₂′); unit to 1 ulp elsewhere.
  *
  * Degenerate input: when the chord passes through 0 (q₂′ = −q₁, only possible on the long path
- * between equal rotations, at u = ½) there is no direction; q₁ is returned.
+ * between equal rotations, at u = ½) there is no direction; q₁ is returned, the fallback of
+ * `normalizeQuaternionOr` (every other point of that chord is ±q₁, so the rotation stays put).
  */
 export function nlerp(
   q1: Quaternion,
@@ -31,8 +32,5 @@ export function nlerp(
 export function nlerpUnchecked(q1: Quaternion, q2: Quaternion, u: number): Quaternion {
   if (u === 0) return q1;
   if (u === 1) return q2;
-  const q = lerpUnchecked(q1, q2, u);
-  const length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (length === 0) return q1;
-  return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
+  return normalizeQuaternionOr(lerpUnchecked(q1, q2, u), q1);
 }

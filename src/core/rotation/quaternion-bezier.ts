@@ -13,7 +13,12 @@
 import { requireFinite } from '../errors';
 import type { Vec3 } from '../vector';
 import { expPureUnchecked, logUnitUnchecked } from './exp-log';
-import { multiplyUnchecked, requireFiniteQuaternion, type Quaternion } from './quaternion';
+import {
+  multiplyUnchecked,
+  normalizeQuaternionOr,
+  requireFiniteQuaternion,
+  type Quaternion,
+} from './quaternion';
 import { AT_REST, slerpWithDerivative, type QuaternionWithDerivative } from './slerp-derivative';
 
 /**
@@ -117,11 +122,7 @@ export function bezierControls(
         continued[2] + next[2],
         continued[3] + next[3],
       ];
-      const length = Math.sqrt(
-        sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2] + sum[3] * sum[3],
-      );
-      const bisector: Quaternion =
-        length > 0 ? [sum[0] / length, sum[1] / length, sum[2] / length, sum[3] / length] : next;
+      const bisector = normalizeQuaternionOr(sum, next);
       tangent = logUnitUnchecked(multiplyUnchecked(inverse, bisector));
     }
     after.push(

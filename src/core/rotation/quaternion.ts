@@ -103,6 +103,42 @@ export function normalize(q: Quaternion, tiny = 0): Quaternion | null {
 }
 
 /**
+ * The smallest normal double, 2⁻¹⁰²²: a |q|² below it is a subnormal that has lost bits, so q is
+ * rescaled before normalizing. Not a tolerance: a limit of the number format.
+ */
+const SMALLEST_NORMAL = 2 ** -1022;
+
+/**
+ * q/|q| on S³, or `fallback` (returned as given) when q has no direction: the zero quaternion, or
+ * a component that is NaN or ±Infinity. The one fallback of the app for a quaternion that cannot
+ * be normalized; it never throws and never returns NaN. A finite q whose |q|² overflows or
+ * underflows is rescaled by its largest component first, so it still normalizes. Unit to 1 ulp.
+ *
+ * Which fallback: the caller passes the rotation the neighbouring values stand for.
+ * - An interpolation passes the segment's first key q₁ (nlerp, so slerp's small-angle branch and
+ *   lerp's chord as `rotationOfKeys` shows it). The chord (1 − u)q₁ + u·q₂′ passes through 0 only
+ *   when q₂′ = −q₁ (the long way round between equal rotations); every other point of that chord
+ *   is ±q₁, so q₁ keeps the rotation continuous, and it is what u = 0 shows. The Bézier bisector
+ *   of D and qᵢ₊₁ passes qᵢ₊₁ for the same reason (D = −qᵢ₊₁).
+ * - A lone value with no neighbour (a zero key, a degenerate matrix) passes `IDENTITY`.
+ */
+export function normalizeQuaternionOr(q: Quaternion, fallback: Quaternion): Quaternion {
+  const lengthSquared = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (lengthSquared >= SMALLEST_NORMAL && lengthSquared < Infinity) {
+    const length = Math.sqrt(lengthSquared);
+    return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
+  }
+  // Zero, non-finite, or a finite q whose square left the normal range.
+  const largest = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
+  if (!(largest > 0 && largest < Infinity)) return fallback;
+  const scaled: Quaternion = [q[0] / largest, q[1] / largest, q[2] / largest, q[3] / largest];
+  const length = Math.sqrt(
+    scaled[0] * scaled[0] + scaled[1] * scaled[1] + scaled[2] * scaled[2] + scaled[3] * scaled[3],
+  );
+  return [scaled[0] / length, scaled[1] / length, scaled[2] / length, scaled[3] / length];
+}
+
+/**
  * q⁻¹ = q* / |q|², so that q·q⁻¹ = 1; `null` for the zero quaternion, which has no inverse.
  * For a unit quaternion this is the conjugate.
  */

@@ -2,7 +2,12 @@
  * Rotation matrices as row-major 3×3 readonly tuples [m11, m12, m13, m21, …, m33], so that
  * v′ = M v with v a column vector (three.js `Matrix4.set` and `Matrix3.set` take the same order).
  */
-import { requireFiniteQuaternion, type Quaternion } from './quaternion';
+import {
+  IDENTITY,
+  normalizeQuaternionOr,
+  requireFiniteQuaternion,
+  type Quaternion,
+} from './quaternion';
 
 export type RotationMatrix = readonly [
   number,
@@ -90,9 +95,7 @@ export function fromRotationMatrix(m: RotationMatrix): Quaternion {
     const k = 1 / (4 * z);
     q = [(m21 - m12) * k, (m13 + m31) * k, (m23 + m32) * k, z];
   }
-  const length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   // The largest of the four candidates is ≥ (1 + tr + 2·max)/4 > 0 for any matrix near a rotation;
-  // only a matrix far from every rotation (all zeros, say) could give 0 here.
-  if (!(length > 0)) return [1, 0, 0, 0];
-  return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
+  // only a matrix far from every rotation (all zeros, say) could give 0 here: the identity then.
+  return normalizeQuaternionOr(q, IDENTITY);
 }

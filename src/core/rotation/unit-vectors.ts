@@ -4,7 +4,7 @@
 import { requireFiniteVec3 } from '../errors';
 import { OPPOSITE_UNIT_VECTORS } from '../tolerance';
 import type { Vec3 } from '../vector';
-import type { Quaternion } from './quaternion';
+import { IDENTITY, normalizeQuaternionOr, type Quaternion } from './quaternion';
 
 const unitOrNull = (v: Vec3): Vec3 | null => {
   const length = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -42,6 +42,6 @@ export function fromUnitVectors(from: Vec3, to: Vec3): Quaternion {
       a[0] * h[1] - a[1] * h[0],
     ];
   }
-  const length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  return [q[0] / length, q[1] / length, q[2] / length, q[3] / length];
+  // |q| ≥ |h|²/2 > 0 in the first branch and |q| = |a| = 1 in the second: never the fallback.
+  return normalizeQuaternionOr(q, IDENTITY);
 }
