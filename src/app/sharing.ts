@@ -4,7 +4,8 @@
  * `history.replaceState` (no history entry per drag). Opening a link restores the exact scene; a
  * link that does not decode shows a banner saying what was wrong and opens the last good scene
  * (sim/persistence.ts, kept in localStorage as the user works) or the default one. A link pasted
- * into the address bar (hashchange) opens as an undoable step.
+ * into the address bar (hashchange) opens as an undoable step, except in embed mode, where the
+ * host page drives the hash and a change replaces the scene without a history entry.
  */
 import { decodeScene, encodeScene, InvalidSceneError } from '../sim/codec';
 import { defaultScene } from '../sim/default-scene';
@@ -130,7 +131,10 @@ export async function startSharing(options: SharingOptions): Promise<Sharing> {
       return;
     }
     writtenHash = location.hash;
-    store.commit(decoded.scene);
+    // In an embed the page's host drives the hash (a lesson stepping through scenes): each
+    // change replaces the scene and leaves no undo step. Elsewhere a pasted link is undoable.
+    if (embed) store.replace(decoded.scene);
+    else store.commit(decoded.scene);
     options.onLoad(decoded.scene, parsed.frame);
   };
   const hashListener = (): void => void onHashChange();

@@ -360,50 +360,82 @@ export const TimelineSchema = v.pipe(
 
 // ---- the scene -----------------------------------------------------------------------------
 
-export const SceneSchema = v.pipe(
-  object({
-    version: v.literal(SCENE_VERSION, `must be ${SCENE_VERSION}`),
-    title: text(L.titleCharacters),
-    notes: text(L.notesCharacters),
-    curves: list(CurveSpecSchema, L.curves, 'curves'),
-    objects: list(MovingObjectSchema, L.objects, 'objects'),
-    timeline: TimelineSchema,
-    view: ViewSpecSchema,
-    fit: v.nullable(FitSpecSchema),
-  }),
-  v.rawCheck(({ dataset, addIssue }) => {
-    if (!dataset.typed) return;
-    const scene = dataset.value;
-    const curveIds = new Set<string>();
-    scene.curves.forEach((curve, i) => {
-      if (curveIds.has(curve.id)) {
-        addIssue({
-          message: `'${curve.id}' is used by two curves (ids must be unique)`,
-          path: [objectItem(scene, 'curves'), arrayItem(scene.curves, i), objectItem(curve, 'id')],
-        });
+/**
+ * `schema` that skips values it has accepted before (by identity, kept in `accepted`): such a
+ * value passes as it is. Only for immutable values the app itself made (the store's scenes,
+ * where an edit shares every unchanged curve and object with the scene before it).
+ */
+function remembering<T extends v.GenericSchema>(schema: T, accepted: WeakSet<object>): T {
+  return {
+    ...schema,
+    '~run'(dataset, config) {
+      const input = dataset.value;
+      const isObject = typeof input === 'object' && input !== null;
+      if (isObject && accepted.has(input)) {
+        return { typed: true, value: input } as ReturnType<T['~run']>;
       }
-      curveIds.add(curve.id);
-    });
-    const objectIds = new Set<string>();
-    scene.objects.forEach((object, i) => {
-      const at = [objectItem(scene, 'objects'), arrayItem(scene.objects, i)] as const;
-      if (objectIds.has(object.id)) {
-        addIssue({
-          message: `'${object.id}' is used by two objects (ids must be unique)`,
-          path: [...at, objectItem(object, 'id')],
-        });
-      }
-      objectIds.add(object.id);
-      if (!curveIds.has(object.curveId)) {
-        addIssue({
-          message: `'${object.curveId}' names no curve of this scene`,
-          path: [...at, objectItem(object, 'curveId')],
-        });
-      }
-    });
-  }),
-  v.readonly(),
-);
+      const result = schema['~run'](dataset, config);
+      if (isObject && result.typed && result.issues === undefined) accepted.add(input);
+      return result as ReturnType<T['~run']>;
+    },
+  };
+}
+
+const sceneSchemaOf = (
+  curve: typeof CurveSpecSchema,
+  movingObject: typeof MovingObjectSchema,
+  fit: typeof FitSpecSchema,
+) =>
+  v.pipe(
+    object({
+      version: v.literal(SCENE_VERSION, `must be ${SCENE_VERSION}`),
+      title: text(L.titleCharacters),
+      notes: text(L.notesCharacters),
+      curves: list(curve, L.curves, 'curves'),
+      objects: list(movingObject, L.objects, 'objects'),
+      timeline: TimelineSchema,
+      view: ViewSpecSchema,
+      fit: v.nullable(fit),
+    }),
+    v.rawCheck(({ dataset, addIssue }) => {
+      if (!dataset.typed) return;
+      const scene = dataset.value;
+      const curveIds = new Set<string>();
+      scene.curves.forEach((curve, i) => {
+        if (curveIds.has(curve.id)) {
+          addIssue({
+            message: `'${curve.id}' is used by two curves (ids must be unique)`,
+            path: [
+              objectItem(scene, 'curves'),
+              arrayItem(scene.curves, i),
+              objectItem(curve, 'id'),
+            ],
+          });
+        }
+        curveIds.add(curve.id);
+      });
+      const objectIds = new Set<string>();
+      scene.objects.forEach((object, i) => {
+        const at = [objectItem(scene, 'objects'), arrayItem(scene.objects, i)] as const;
+        if (objectIds.has(object.id)) {
+          addIssue({
+            message: `'${object.id}' is used by two objects (ids must be unique)`,
+            path: [...at, objectItem(object, 'id')],
+          });
+        }
+        objectIds.add(object.id);
+        if (!curveIds.has(object.curveId)) {
+          addIssue({
+            message: `'${object.curveId}' names no curve of this scene`,
+            path: [...at, objectItem(object, 'curveId')],
+          });
+        }
+      });
+    }),
+    v.readonly(),
+  );
+
+export const SceneSchema = sceneSchemaOf(CurveSpecSchema, MovingObjectSchema, FitSpecSchema);
 
 export type SceneSchemaOutput = v.InferOutput<typeof SceneSchema>;
 
@@ -530,10 +562,32 @@ export function precheckCounts(value: unknown): ValidationIssue | null {
  * 100 000 messages). Versions are the business of `migrate.ts`, which runs first.
  */
 export function validateScene(value: unknown): ValidationResult {
+  return validateWith(SceneSchema, value);
+}
+
+function validateWith(schema: typeof SceneSchema, value: unknown): ValidationResult {
   const counted = precheckCounts(value);
   if (counted !== null) return { ok: false, issues: [counted] };
-  const result = v.safeParse(SceneSchema, value, { abortEarly: true });
+  const result = v.safeParse(schema, value, { abortEarly: true });
   if (result.success) return { ok: true, scene: result.output };
   const [first, ...rest] = result.issues;
   return { ok: false, issues: [describeIssue(first), ...rest.map(describeIssue)] };
+}
+
+/**
+ * `validateScene` for a sequence of immutable scenes that share parts (the store's edits): a
+ * curve, object or fit accepted once is not checked again while it lives (a WeakSet by
+ * identity), so an edit costs the parts it changed plus the scene-wide checks (counts, unique
+ * ids, curve references). A 4,000-point, 128-object scene took 50 ms to validate whole; one
+ * edit of it, a few. The result for an accepted part is the part itself (not a copy), so use
+ * this only for values the app made, never for parsed input.
+ */
+export function createSceneValidator(): (scene: Scene) => ValidationResult {
+  const accepted = new WeakSet<object>();
+  const schema = sceneSchemaOf(
+    remembering(CurveSpecSchema, accepted),
+    remembering(MovingObjectSchema, accepted),
+    remembering(FitSpecSchema, accepted),
+  );
+  return (scene) => validateWith(schema, scene);
 }

@@ -3,6 +3,7 @@ import { defaultScene, sampleScenes } from '../../src/sim/default-scene';
 import { canBeSingleBezier, singleBezierMessage } from '../../src/sim/limits';
 import type { Scene } from '../../src/sim/scene';
 import {
+  createSceneValidator,
   formatPath,
   precheckCounts,
   QUATERNION_NORM_TOLERANCE,
@@ -354,6 +355,37 @@ describe('validateScene: cheap refusals (counts before items)', () => {
     expect(firstMessage({ ...base, fit: { ...fit, controlPoints: 201 } })).toBe(
       'fit.controlPoints must be at most 200',
     );
+  });
+});
+
+describe('createSceneValidator', () => {
+  it('agrees with validateScene, and checks a part it accepted before only once', () => {
+    const validate = createSceneValidator();
+    expect(validate(base).ok).toBe(true);
+    let reads = 0;
+    const curve = base.curves[0]!;
+    const counted = Object.defineProperty({ ...curve }, 'points', {
+      enumerable: true,
+      get() {
+        reads++;
+        return curve.points;
+      },
+    }) as typeof curve;
+    const scene = { ...base, curves: [counted] };
+    expect(validate(scene).ok).toBe(true);
+    // Read twice when new: once by the count pre-check, once by the schema.
+    expect(reads).toBe(2);
+    expect(validate({ ...scene, title: 'an edit elsewhere' }).ok).toBe(true);
+    // Remembered: only the count pre-check reads it.
+    expect(reads).toBe(3);
+    // A changed part is checked: NaN in a new curve is refused as validateScene refuses it.
+    const broken = { ...scene, curves: [{ ...curve, points: [[Number.NaN, 0, 0]] }] };
+    const expected = validateScene(broken);
+    expect(validate(broken as never)).toEqual(expected);
+    expect(expected.ok).toBe(false);
+    // Scene-wide checks still run on remembered parts (two curves with one id).
+    const twice = { ...scene, curves: [counted, counted] };
+    expect(validate(twice).ok).toBe(false);
   });
 });
 
