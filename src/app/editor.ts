@@ -5,7 +5,7 @@
  * the orbit camera takes over. In draw mode a click (a press that did not move) on the work plane
  * appends a point to the active curve. A whole drag is one undo step (coalesced in the store).
  *
- * A Hermite curve's tangent handles (at P + T/3, see curve-layer.ts) drag the same way: the tip
+ * A Hermite curve's tangent handles (at P + T/3, see scene/curves/curve-layer.ts) drag the same way: the tip
  * moves on the plane through it (Shift: facing the camera) and the tangent becomes 3(tip − P).
  * The first change writes the derived tangents into the spec (setTangent materializes them), so
  * only the dragged one moves, within the same undo step. Point handles win over tangent handles
@@ -18,14 +18,14 @@ import { createCurveSpec, createObject } from '../sim/default-scene';
 import { SCENE_LIMITS } from '../sim/schema';
 import type { Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
-import { tangentHandlesOf } from '../scene/curve-layer';
+import { tangentHandlesOf } from '../scene/curves/curve-layer';
 import type { Viewport } from '../scene/viewport';
 import {
   cameraFacingPlane,
   nearestPointOnScreen,
   pointerOnPlane,
   workPlaneThrough,
-} from '../scene/work-plane';
+} from '../scene/curves/work-plane';
 import type { EditorState } from '../ui/editor-state';
 import { activeCurveId, appendPoint, movePoint, setTangent } from '../sim/curves/edits';
 

@@ -5,15 +5,15 @@
  * rotate gizmo are a separate chunk that the first picture does not wait for.
  */
 import type { SceneStore } from '../sim/store';
-import { createOrientationGizmo, type OrientationGizmo } from '../scene/orientation-gizmo';
+import { createOrientationGizmo, type OrientationGizmo } from '../scene/orientation/gizmo';
 import type { Viewport } from '../scene/viewport';
 import type { AppContext } from '../ui/context';
 import type { EditorState } from '../ui/editor-state';
-import { mountArcLengthPanel } from '../ui/panels/arc-length-panel';
-import { mountFittingPanel } from '../ui/panels/fitting-panel';
-import { mountOrientationPanel } from '../ui/panels/orientation-panel';
-import { mountSpeedPanel } from '../ui/panels/speed-panel';
-import { mountPointInspector, type InspectorActions } from '../ui/point-inspector';
+import { mountArcLengthPanel } from '../ui/arc-length/panel';
+import { mountFittingPanel } from '../ui/fitting/panel';
+import { mountOrientationPanel } from '../ui/orientation/panel';
+import { mountSpeedPanel } from '../ui/speed/panel';
+import { mountPointInspector, type InspectorActions } from '../ui/curves/point-inspector';
 import { mountSceneSettings } from '../ui/scene-settings';
 import { mountSidePanel, type SidePanel } from '../ui/side-panel';
 

@@ -4,7 +4,7 @@ import {
   parseFiniteNumber,
   parseFiniteNumbers,
   parseKeyFrame,
-} from '../../../../src/ui/panels/orientation-input';
+} from '../../../../src/ui/orientation/input';
 
 describe('parseFiniteNumber', () => {
   it('reads decimals, signs, exponents and the typographic minus', () => {
