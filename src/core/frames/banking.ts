@@ -76,9 +76,10 @@ export interface BankedFrame {
 }
 
 /**
- * The banked frame at arc length s: the up-vector frame (`up`, default world y) rolled by
- * `bankAngle` of the curvature at s + `lookAhead` (scene units, default 0; clamped to [0, L], or
- * wrapped around when `closed`). `previous` is the up-vector fallback (see `upVectorFrame`).
+ * The banked frame at arc length s: the up-vector frame (`up`, default world y) rolled by the
+ * bank the object will have at s + `lookAhead` (scene units, default 0; clamped to [0, L], or
+ * wrapped around when `closed`): `bankAngle` of the curvature there across the up-vector frame
+ * there. `previous` is the up-vector fallback (see `upVectorFrame`).
  */
 export function bankedFrameAt(
   path: ArcLengthParametrization,
@@ -94,12 +95,18 @@ export function bankedFrameAt(
   const here = samplePathAt(path, s);
   const base = upVectorFrame(here.tangent, options.up ?? [0, 1, 0], options.previous);
   const ahead = requireFinite(options.lookAhead ?? 0, 'lookAhead');
-  const curvature =
-    ahead === 0
-      ? here.curvatureVector
-      : samplePathAt(path, aheadArcLength(path.length, s, ahead, options.closed ?? false))
-          .curvatureVector;
-  const angle = bankAngle(curvature, base.frame, speed, options);
+  let angle: Radians;
+  if (ahead === 0) {
+    angle = bankAngle(here.curvatureVector, base.frame, speed, options);
+  } else {
+    // The bank the object will have at s + δs (its curvature across its own frame there).
+    const there = samplePathAt(
+      path,
+      aheadArcLength(path.length, s, ahead, options.closed ?? false),
+    );
+    const thereBase = upVectorFrame(there.tangent, options.up ?? [0, 1, 0], base.frame);
+    angle = bankAngle(there.curvatureVector, thereBase.frame, speed, options);
+  }
   return { frame: rollFrame(base.frame, angle), angle, status: base.status };
 }
 

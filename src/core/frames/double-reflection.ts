@@ -22,8 +22,10 @@ import { startNormal } from './rotation-method';
 
 /**
  * One double-reflection step: the reference vector at (x₁, T₁) from r₀ at (x₀, T₀). T₀, T₁ unit.
- * Degenerate steps: x₁ = x₀ (a repeated sample) skips the first reflection; T₁ = H₁T₀ skips the
- * second (both then are the identity, the paper's limit).
+ * Degenerate steps: where x₁ = x₀ (a repeated sample, a stationary stretch) the first reflection
+ * is along T₀ instead, the chord's limit direction on a smooth curve; the two reflections are then
+ * the smallest rotation taking T₀ to T₁ (the rotation method's step), so the frame stays a proper
+ * rotation of the last one. Where T₁ = H₁T₀ the second reflection is skipped (the identity).
  */
 export function doubleReflectionStep(
   position0: Vec3,
@@ -32,10 +34,16 @@ export function doubleReflectionStep(
   position1: Vec3,
   tangent1: Vec3,
 ): Vec3 {
-  const v1x = position1[0] - position0[0];
-  const v1y = position1[1] - position0[1];
-  const v1z = position1[2] - position0[2];
-  const c1 = v1x * v1x + v1y * v1y + v1z * v1z;
+  let v1x = position1[0] - position0[0];
+  let v1y = position1[1] - position0[1];
+  let v1z = position1[2] - position0[2];
+  let c1 = v1x * v1x + v1y * v1y + v1z * v1z;
+  if (!(c1 > 0)) {
+    v1x = tangent0[0];
+    v1y = tangent0[1];
+    v1z = tangent0[2];
+    c1 = v1x * v1x + v1y * v1y + v1z * v1z;
+  }
   let rx = reference0[0];
   let ry = reference0[1];
   let rz = reference0[2];
