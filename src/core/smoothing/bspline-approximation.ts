@@ -1,0 +1,230 @@
+/**
+ * The lecture's last smoothing method ("Smoothing paths: B-spline approximation"): the path need
+ * not pass through the samples, so a B-spline with fewer control points than samples is fitted
+ * by least squares — the fit of core/fitting (same knots `fitKnots`, same time-to-parameter map
+ * uⱼ = (tⱼ − t₀)/(t_N − t₀), same `createBSpline` curve) — and read back at the sample times.
+ *
+ * Why not `fitBSpline` itself: it builds the dense m × n matrix N and factors it by QR (plus a
+ * singular value decomposition for κ(N)), O(m n²) with an array per row: 2.9–3.8 s for 10⁵
+ * samples and 40 control points here. This routine forms the normal equations NᵀN B = NᵀP
+ * directly from the k non-zero basis functions of each sample (Piegl & Tiller A2.2, BasisFuns),
+ * so NᵀN is banded with half-bandwidth k − 1, and solves them by banded Cholesky: O(m k² + n k²).
+ * Error: the normal equations' κ(N)²·ε; for samples spread over the whole domain, uniform
+ * control spacing and n ≪ m, κ(N) stays below ~10 (measured in the tests), so the control points
+ * carry ~14 digits; the tests check them against fitBSpline's QR solution.
+ *
+ * Domain: times finite and not all equal (sample indices when omitted), 2 ≤ order ≤ control
+ * points ≤ distinct times. "No solution" is typed: `{ ok: false, reason, message }` for too few
+ * samples and for a breakdown of the Cholesky factorization (a control point without samples in
+ * its support: the Schoenberg–Whitney condition, which core/fitting's `checkSchoenbergWhitney`
+ * names; the message points there). NaN or ±Infinity raise RangeError.
+ */
+import { findSpan } from '../curves/bspline-basis';
+import { createBSpline, type BSplineCurve } from '../curves/bspline';
+import { requireFinite } from '../errors';
+import { fitKnots } from '../fitting/bspline-fit';
+import { CHOLESKY_PIVOT_RELATIVE } from '../tolerance';
+import type { Vec3 } from '../vector';
+import type { Smoothing } from './linear-smoothing';
+import { requireCount, requireFiniteSamples } from './samples';
+
+export interface BSplineApproximationOptions {
+  /** Number n of control points. */
+  readonly controlPoints: number;
+  /** Order k (default 4, cubic). */
+  readonly order?: number;
+  /** Clamped knots (default true, as core/fitting). */
+  readonly clamped?: boolean;
+  /** Sample times (default: the indices 0 … N − 1). */
+  readonly times?: readonly number[];
+}
+
+export type BSplineApproximation =
+  | (Smoothing & {
+      readonly ok: true;
+      readonly controlPoints: readonly Vec3[];
+      readonly curve: BSplineCurve;
+      /** [t₀, t_N] mapped onto u ∈ [0, 1]. */
+      readonly timeRange: readonly [number, number];
+    })
+  | {
+      readonly ok: false;
+      readonly reason: 'too-few-samples' | 'singular';
+      readonly message: string;
+    };
+
+/**
+ * @internal Piegl & Tiller A2.2 (BasisFuns): the k non-zero Nᵢ,ₖ(u) on span `span` into `out`
+ * (N_{span−k+1} … N_span), by the triangular Cox–de Boor scheme without division by zero.
+ */
+export function basisValuesInto(
+  knots: readonly number[],
+  span: number,
+  order: number,
+  u: number,
+  out: Float64Array,
+  left: Float64Array,
+  right: Float64Array,
+): void {
+  out[0] = 1;
+  for (let j = 1; j < order; j++) {
+    left[j] = u - knots[span + 1 - j]!;
+    right[j] = knots[span + j]! - u;
+    let saved = 0;
+    for (let r = 0; r < j; r++) {
+      const temp = out[r]! / (right[r + 1]! + left[j - r]!);
+      out[r] = saved + right[r + 1]! * temp;
+      saved = left[j - r]! * temp;
+    }
+    out[j] = saved;
+  }
+}
+
+export function bsplineApproximation(
+  points: readonly Vec3[],
+  options: BSplineApproximationOptions,
+): BSplineApproximation {
+  requireFiniteSamples(points);
+  const n = requireCount(options.controlPoints, 'controlPoints', 2);
+  const order = requireCount(options.order ?? 4, 'order', 2);
+  if (order > n) throw new RangeError(`order must be ≤ controlPoints, got ${order} > ${n}`);
+  const clamped = options.clamped ?? true;
+  const m = points.length;
+  const times = options.times ?? Array.from({ length: m }, (_, i) => i);
+  if (times.length !== m) {
+    throw new RangeError(`times (${times.length}) and points (${m}) differ in length`);
+  }
+  let start = Infinity;
+  let end = -Infinity;
+  times.forEach((t, i) => {
+    requireFinite(t, `times[${i}]`);
+    start = Math.min(start, t);
+    end = Math.max(end, t);
+  });
+  if (m < n || !(end > start)) {
+    return {
+      ok: false,
+      reason: 'too-few-samples',
+      message: `${n} control points need at least ${n} samples at different times, got ${m}`,
+    };
+  }
+  const knots = fitKnots(order, n, clamped);
+  const low = knots[order - 1]!;
+  const high = knots[n]!;
+  const toParameter = (t: number) => low + ((t - start) / (end - start)) * (high - low);
+  // Banded NᵀN: band[i][d] = (NᵀN)[i][i + d], d = 0 … k − 1; right side NᵀP (n × 3).
+  const band = new Float64Array(n * order);
+  const rhs = new Float64Array(n * 3);
+  const values = new Float64Array(order);
+  const left = new Float64Array(order);
+  const right = new Float64Array(order);
+  const spans = new Int32Array(m);
+  const basis = new Float64Array(m * order);
+  for (let j = 0; j < m; j++) {
+    const u = toParameter(times[j]!);
+    const span = findSpan(knots, order, u);
+    basisValuesInto(knots, span, order, u, values, left, right);
+    spans[j] = span;
+    basis.set(values, j * order);
+    const first = span - order + 1;
+    const p = points[j]!;
+    for (let a = 0; a < order; a++) {
+      const va = values[a]!;
+      if (va === 0) continue;
+      const row = first + a;
+      for (let b = a; b < order; b++) band[row * order + (b - a)]! += va * values[b]!;
+      rhs[row * 3]! += va * p[0];
+      rhs[row * 3 + 1]! += va * p[1];
+      rhs[row * 3 + 2]! += va * p[2];
+    }
+  }
+  const solved = bandCholeskySolve(band, rhs, n, order);
+  if (!solved) {
+    return {
+      ok: false,
+      reason: 'singular',
+      message:
+        'the normal equations are singular: some control point has too few samples in its support (Schoenberg–Whitney); use fewer control points',
+    };
+  }
+  const controlPoints: Vec3[] = Array.from(
+    { length: n },
+    (_, i) => [rhs[i * 3]!, rhs[i * 3 + 1]!, rhs[i * 3 + 2]!] as const,
+  );
+  const smoothed = new Array<Vec3>(m);
+  for (let j = 0; j < m; j++) {
+    const first = spans[j]! - order + 1;
+    let x = 0;
+    let y = 0;
+    let z = 0;
+    for (let a = 0; a < order; a++) {
+      const w = basis[j * order + a]!;
+      const c = controlPoints[first + a]!;
+      x += w * c[0];
+      y += w * c[1];
+      z += w * c[2];
+    }
+    smoothed[j] = [x, y, z];
+  }
+  return {
+    ok: true,
+    method: `B-spline approximation (${n} control points, order ${order})`,
+    points: smoothed,
+    weights: null,
+    ends: clamped ? 'clamped' : 'uniform',
+    fallback: null,
+    controlPoints,
+    curve: createBSpline(controlPoints, order, { clamped }),
+    timeRange: [start, end],
+  };
+}
+
+/**
+ * @internal In-place banded Cholesky LLᵀ of the symmetric positive definite matrix stored as
+ * band[i·w + d] = A[i][i + d] (w = half-bandwidth + 1), then forward and back substitution on the
+ * three right-hand columns of rhs (overwritten with the solution). False on a pivot below
+ * CHOLESKY_PIVOT_RELATIVE × the largest diagonal entry (as core/fitting's dense Cholesky).
+ */
+export function bandCholeskySolve(
+  band: Float64Array,
+  rhs: Float64Array,
+  n: number,
+  width: number,
+): boolean {
+  let largest = 0;
+  for (let i = 0; i < n; i++) largest = Math.max(largest, band[i * width]!);
+  const threshold = CHOLESKY_PIVOT_RELATIVE * largest;
+  for (let i = 0; i < n; i++) {
+    // L[i][i]² = A[i][i] − Σ_{p<i} L[i][p]²; L stored transposed in the band: band[p·w + (i − p)] = L[i][p].
+    let diagonal = band[i * width]!;
+    for (let p = Math.max(0, i - width + 1); p < i; p++) {
+      const l = band[p * width + (i - p)]!;
+      diagonal -= l * l;
+    }
+    if (!(diagonal > threshold)) return false;
+    const pivot = Math.sqrt(diagonal);
+    band[i * width] = pivot;
+    for (let j = i + 1; j < Math.min(n, i + width); j++) {
+      let sum = band[i * width + (j - i)]!;
+      for (let p = Math.max(0, j - width + 1); p < i; p++) {
+        sum -= band[p * width + (i - p)]! * band[p * width + (j - p)]!;
+      }
+      band[i * width + (j - i)] = sum / pivot;
+    }
+  }
+  for (let c = 0; c < 3; c++) {
+    for (let i = 0; i < n; i++) {
+      let sum = rhs[i * 3 + c]!;
+      for (let p = Math.max(0, i - width + 1); p < i; p++)
+        sum -= band[p * width + (i - p)]! * rhs[p * 3 + c]!;
+      rhs[i * 3 + c] = sum / band[i * width]!;
+    }
+    for (let i = n - 1; i >= 0; i--) {
+      let sum = rhs[i * 3 + c]!;
+      for (let j = i + 1; j < Math.min(n, i + width); j++)
+        sum -= band[i * width + (j - i)]! * rhs[j * 3 + c]!;
+      rhs[i * 3 + c] = sum / band[i * width]!;
+    }
+  }
+  return true;
+}
