@@ -45,16 +45,18 @@ export const SCENE_LIMITS = {
   totalKeys: 4000,
   fitSamples: 2000,
   /**
-   * Control points of a fit. Householder QR of the m × n design matrix costs ≈ 2mn² flops, and
-   * the condition estimate O(n²) (conditionEstimate.ts); 2,000 samples × 1,000 control points
-   * took 65 s with the full SVD. 2,000 × 200 (QR 1.6·10⁸ flops) measured ~0.3 s: run in the
-   * worker (src/sim/work), never on the main thread, and `fitWork` below bounds it.
+   * Control points of a fit. 2,000 samples × 1,000 control points took 65 s, most of it the
+   * condition number by a full SVD; κ now comes from an O(n²) estimate (core/fitting/
+   * condition-estimate.ts: 1–18 ms at n = 200), which leaves the dense Householder QR, ≈ 2mn²
+   * flops at ~0.5 GFlop/s here: 2,000 × 200 takes 0.3 s, 2,000 × 400 1.1 s.
    */
   fitControlPoints: 200,
   /**
-   * samples × controlPoints² of a fit (the QR's flop count over 2). 2,000 × 200² = 8·10⁷.
+   * samples × controlPoints² of a fit: 3·10⁷ (QR ≈ 6·10⁷ flops, ~120 ms; the whole fit
+   * ≤ ~170 ms measured, e.g. 750 × 200 or 2,000 × 122), so a refit stays under the 200 ms task
+   * budget even on the main thread. Off the main thread (src/sim/work) it could be larger.
    */
-  fitWork: 8e7,
+  fitWork: 3e7,
   beads: 2000,
   titleCharacters: 200,
   nameCharacters: 200,

@@ -350,9 +350,15 @@ describe('validateScene: cheap refusals (counts before items)', () => {
 
   it('a fit over samples × controlPoints² = fitWork: refused at fit.controlPoints, naming the largest', () => {
     const samples = Array.from({ length: 2000 }, (_, j) => ({ t: j, p: [j, 0, 0] }));
-    const fit = { samples, order: 4, controlPoints: 200, solver: 'qr' };
+    const fit = { samples, order: 4, controlPoints: 122, solver: 'qr' };
+    expect(SCENE_LIMITS.fitWork).toBe(3e7);
     expect(firstMessage({ ...base, fit })).toBe('valid');
-    expect(firstMessage({ ...base, fit: { ...fit, controlPoints: 201 } })).toBe(
+    expect(firstMessage({ ...base, fit: { ...fit, controlPoints: 123 } })).toBe(
+      'fit.controlPoints must be at most 122 for 2000 samples (samples × control points² at most 30000000)',
+    );
+    const fewer = { ...fit, samples: samples.slice(0, 750), controlPoints: 200 };
+    expect(firstMessage({ ...base, fit: fewer })).toBe('valid');
+    expect(firstMessage({ ...base, fit: { ...fewer, controlPoints: 201 } })).toBe(
       'fit.controlPoints must be at most 200',
     );
   });

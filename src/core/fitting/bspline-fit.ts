@@ -11,7 +11,10 @@
  * - 'normal-equations': the lecture's pseudoinverse route (NᵀN) B = NᵀP, by Cholesky. Relative
  *   coefficient error ≈ κ(N)²·ε; breaks down when κ(N) ≳ 1/√ε ≈ 7e7.
  * - 'qr': Householder QR of N (Golub & Van Loan Alg. 5.2.1), error ≈ κ(N)·ε (backward stable).
- * κ(N) = σ_max/σ_min comes from the singular values of QR's R (one-sided Jacobi), for both.
+ * κ(N) is estimated from QR's R in O(n²) by the Hager–Higham 1-norm estimator
+ * (condition-estimate.ts), for both: κ₁(R) within [κ₂(N)/(3n), n·κ₂(N)]. The full SVD (O(n³)
+ * per sweep) took 65 s for 2,000 samples × 1,000 control points; the estimate is 2 triangular
+ * solves per step.
  *
  * Failures are typed results, checked in this order:
  * 1. 'invalid-order': k must be an integer with 2 ≤ k ≤ n.
@@ -33,10 +36,10 @@ import { requireFinite, requireFiniteVec3 } from '../errors';
 import { LEAST_SQUARES_MAX_CONDITION } from '../tolerance';
 import type { Vec3 } from '../vector';
 import { choleskySolve } from './cholesky';
+import { upperTriangularConditionEstimate } from './condition-estimate';
 import { multiply, normalEquations } from './dense-matrix';
 import { householderLeastSquares } from './householder-qr';
 import { checkSchoenbergWhitney } from './schoenberg-whitney';
-import { singularValues } from './singular-values';
 
 /** One position–time pair (the shape of the scene's fit samples). */
 export interface TimedSample {
@@ -75,7 +78,10 @@ export interface BSplineFitSuccess {
   /** √(sumOfSquares / m). */
   readonly rmsResidual: number;
   readonly maxResidual: number;
-  /** κ₂(N) = σ_max/σ_min of the m × n matrix N; the normal equations see κ². */
+  /**
+   * κ(N): the Hager–Higham estimate of κ₁(R), R from N = QR, within [κ₂(N)/(3n), n·κ₂(N)] of
+   * σ_max/σ_min (condition-estimate.ts); the normal equations see about its square.
+   */
   readonly conditionNumber: number;
   /** Groups (≥ 2 indices each) of samples that share a time. */
   readonly duplicateTimes: readonly (readonly number[])[];
@@ -193,9 +199,7 @@ export function fitBSpline(
   const matrix = designMatrix(knots, order, parameters);
   const positions = samples.map((s) => [s.p[0], s.p[1], s.p[2]]);
   const qr = householderLeastSquares(matrix, positions);
-  const sigma = singularValues(qr.r);
-  const smallest = sigma[sigma.length - 1]!;
-  const conditionNumber = smallest > 0 ? sigma[0]! / smallest : Infinity;
+  const conditionNumber = upperTriangularConditionEstimate(qr.r);
   if (!(conditionNumber <= LEAST_SQUARES_MAX_CONDITION)) {
     return singular(
       conditionNumber,
