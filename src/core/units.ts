@@ -10,7 +10,16 @@
 declare const brand: unique symbol;
 type Brand<T, B extends string> = T & { readonly [brand]: B };
 
-export type Parameter = Brand<number, 'Parameter'>;
+/**
+ * The curve parameter u. Its brand is optional, unlike the others: a plain number (a literal,
+ * `i / n`, the result of arithmetic) is a parameter, so the hundreds of places that compute a u
+ * need no conversion, while every other brand carries a different required value under the same
+ * key and is refused. So `curve.point(s)` with s an `ArcLength` (or `Seconds`, `Radians`, …) is a
+ * compile error, the lecture's central confusion caught by the type checker; a `Parameter` is
+ * still refused where an `ArcLength` is expected. tests/core/curves/parameter-brand.test.ts keeps
+ * it so (`@ts-expect-error` lines checked by `tsc -p tsconfig.json`).
+ */
+export type Parameter = number & { readonly [brand]?: 'Parameter' };
 export type ArcLength = Brand<number, 'ArcLength'>;
 export type Seconds = Brand<number, 'Seconds'>;
 export type Frame = Brand<number, 'Frame'>;

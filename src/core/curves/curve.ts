@@ -6,6 +6,7 @@
  * Piecewise curves map their segments onto [0, 1] uniformly (segment i covers [i/n, (i+1)/n]);
  * derivatives are with respect to that global u, so they carry the factor n.
  */
+import type { Parameter } from '../units';
 import type { Vec3 } from '../vector';
 
 export interface Curve {
@@ -13,13 +14,15 @@ export interface Curve {
   readonly kind: string;
   /**
    * P(u), u ∈ [0, 1]. Values outside are clamped to the domain; u = NaN raises a RangeError in
-   * every family of this folder (the derivatives below follow the same rule).
+   * every family of this folder (the derivatives below follow the same rule). u is a `Parameter`:
+   * any plain number, but an `ArcLength` s is a compile error (map it with the arc-length
+   * parametrization's `parameterAtArcLength(s)` first).
    */
-  point(u: number): Vec3;
+  point(u: Parameter): Vec3;
   /** P′(u) = dP/du, exact. */
-  firstDerivative(u: number): Vec3;
+  firstDerivative(u: Parameter): Vec3;
   /** P″(u) = d²P/du², exact. */
-  secondDerivative(u: number): Vec3;
+  secondDerivative(u: Parameter): Vec3;
   /**
    * Parameter values where the curve is only C⁰/C¹ or changes segment, sorted, including 0 and 1.
    * Adaptive integrators split here first so no rule straddles a kink.
