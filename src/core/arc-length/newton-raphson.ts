@@ -11,8 +11,9 @@
  *   step would divide by ~0.
  * `safeguarded-newton.ts` is the version that survives both.
  *
- * Domain: s in scene units (not clamped: s outside [0, LEN(u₁, 1)] makes Newton leave the domain,
- * which is the point of this version), u₁ ∈ [0, 1].
+ * Domain: s in scene units, clamped to [0, LEN(u₁, 1)] as bisection and safeguarded Newton do;
+ * u₁ ∈ [0, 1]. An iterate past an end by no more than `tolerance` is rounding (at s = L a step can
+ * land on 1 + 2e-16) and is clamped to that end; a real overshoot still reports `left-domain`.
  */
 import type { Curve } from '../curves/curve';
 import { RELATIVE_SPEED_ZERO } from '../tolerance';
@@ -32,8 +33,9 @@ export function newtonRaphsonParameter(
 ): RootResult<Parameter> {
   const { start, tolerance, maxIterations } = checkRootInputs(s, options);
   const length = new ArcLengthFunction(curve, start);
+  const target = Math.min(Math.max(s, 0), length.total);
   const zeroSpeed = RELATIVE_SPEED_ZERO * length.total;
-  let p = options.initialGuess ?? proportionalGuess(start, s, length.total);
+  let p = options.initialGuess ?? proportionalGuess(start, target, length.total);
   if (p < 0 || p > 1) {
     return {
       ok: false,
@@ -45,7 +47,7 @@ export function newtonRaphsonParameter(
   }
   let arc = length.between(start, p);
   for (let iteration = 1; iteration <= maxIterations; iteration++) {
-    const f = arc - s;
+    const f = arc - target;
     const slope = length.speed(p);
     if (!(slope > zeroSpeed)) {
       return {
@@ -56,7 +58,9 @@ export function newtonRaphsonParameter(
         evaluations: length.evaluations,
       };
     }
-    const next = p - f / slope;
+    let next = p - f / slope;
+    if (next < 0 && next >= -tolerance) next = 0;
+    else if (next > 1 && next <= 1 + tolerance) next = 1;
     if (!(next >= 0 && next <= 1)) {
       return {
         ok: false,

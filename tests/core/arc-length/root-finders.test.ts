@@ -6,6 +6,7 @@ import { adaptiveGaussArcLength } from '../../../src/core/arc-length/adaptive-ga
 import { bisectionParameter } from '../../../src/core/arc-length/bisection';
 import { newtonRaphsonParameter } from '../../../src/core/arc-length/newton-raphson';
 import { safeguardedNewtonParameter } from '../../../src/core/arc-length/safeguarded-newton';
+import { createCubicBezier } from '../../../src/core/curves/bezier';
 import type { ArcLength, Parameter } from '../../../src/core/units';
 import { CUSP_LENGTH, cuspCubic, gentleCubic } from './fixtures';
 
@@ -41,6 +42,17 @@ describe('newtonRaphsonParameter', () => {
     if (result.ok) return;
     expect(result.reason).toBe('zero-derivative');
     expect(result.lastIterate).toBe(0.5);
+  });
+
+  it('reaches u = 1 at exactly s = L on a collinear cubic with uneven control points', () => {
+    // Length 3; the step from the proportional guess lands at 1 + 2e-16 by rounding alone.
+    const line = createCubicBezier([0, 0, 0], [2, 0, 0], [2.5, 0, 0], [3, 0, 0]);
+    for (const target of [3, 3.5]) {
+      const result = newtonRaphsonParameter(line, s(target));
+      expect(result.ok && result.value).toBe(1);
+    }
+    const start = newtonRaphsonParameter(line, s(-1));
+    expect(start.ok && start.value).toBe(0);
   });
 
   it('measures s from u₁ when a start is given', () => {
