@@ -1,12 +1,53 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
+
+/**
+ * The Content-Security-Policy of the built page, as a meta tag (enough on any static host: a
+ * course page, a USB stick, GitHub Pages, where no header can be set). The app runs no inline
+ * script, so scripts and workers (the heavy-work worker is a file of the build) are 'self' only:
+ * an injected <script> or on*= handler does not run. Styles also allow 'unsafe-inline', because
+ * two panels add a <style> element (ml-panel-style, ml-plot-style) and the legend writes
+ * style="background:…" attributes; once those move into the stylesheet, drop it (the CSP e2e
+ * test lists any violation). Images allow data: and blob: (canvas read-backs, an exported
+ * picture). No plugins, no foreign <base>, no form posts. `frame-ancestors` cannot be set from a
+ * meta tag, and embedding is a feature anyway.
+ */
+export const CONTENT_SECURITY_POLICY = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self' 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "worker-src 'self'",
+  "connect-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+].join('; ');
+
+/**
+ * Only in the build: the dev server injects styles and its client through inline code, which
+ * this policy (rightly) refuses.
+ */
+const contentSecurityPolicy = (): Plugin => ({
+  name: 'motion-lab-content-security-policy',
+  apply: 'build',
+  transformIndexHtml: () => [
+    {
+      tag: 'meta',
+      attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
+      injectTo: 'head-prepend',
+    },
+  ],
+});
 
 // Relative base: the build works from any static host subpath (a course page, a USB stick).
 export default defineConfig({
   base: './',
+  plugins: [contentSecurityPolicy()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,
   },
+  worker: { format: 'es' },
 });
