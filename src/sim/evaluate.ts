@@ -12,15 +12,17 @@
  *
  * Also the curve-level pictures of the view: beads at equal Δu and at equal Δs.
  */
-import { interpolateKeys, type QuaternionKey } from '../core/rotation/interpolate-keys';
+import { facingRotation } from '../core/rotation/facing-rotation';
+import { interpolateKeys } from '../core/rotation/interpolate-keys';
 import { arcLength, parameter, type ArcLength, type Parameter } from '../core/units';
 import { normalize, type Vec3 } from '../core/vector';
 import type { ArcLengthParametrization } from '../core/arc-length/parametrization';
 import { curveOf, distanceTimeOf, parametrizationOf } from './build-curve';
+import { memoPerValue } from './memo';
+import { orientationAt as orientationByMethod, timedKeys } from './orientation/paths';
 import type {
   CurveSpec,
   MovingObject,
-  OrientationKey,
   OrientationSpec,
   Quaternion,
   Scene,
@@ -81,26 +83,6 @@ export function tangentAt(spec: CurveSpec, u: number): Vec3 {
 }
 
 /**
- * The rotation taking the body's forward axis +Z to the direction `forward` with no roll: a
- * pitch about X (tilting +Z up or down to the direction's elevation) followed by a yaw about Y
- * (turning it to the direction's heading). The body's X axis stays horizontal and its Y axis in
- * the vertical plane of the tangent: the lecture's "up vector in the wy plane". For a vertical
- * direction the heading is undefined and yaw 0 is taken (the object faces up or down without
- * turning). Exact up to round-off.
- */
-export function facingRotation(forward: Vec3): Quaternion {
-  const horizontal = Math.sqrt(forward[0] * forward[0] + forward[2] * forward[2]);
-  const pitch = Math.atan2(-forward[1], horizontal);
-  const yaw = horizontal > 0 ? Math.atan2(forward[0], forward[2]) : 0;
-  // The Hamilton product [cos(y/2), 0, sin(y/2), 0] · [cos(p/2), sin(p/2), 0, 0], multiplied out.
-  const cy = Math.cos(yaw / 2);
-  const sy = Math.sin(yaw / 2);
-  const cp = Math.cos(pitch / 2);
-  const sp = Math.sin(pitch / 2);
-  return [cy * cp, cy * sp, sy * cp, -sy * sp];
-}
-
-/**
  * u(s), exact at the ends: s ≤ 0 is u = 0 and s ≥ L is u = 1, so an object at the start or the
  * end of its motion is exactly at the curve's first or last point (the table's inversion is
  * within its ~1e-11 bound there, not bit-exact).
@@ -116,39 +98,22 @@ function curveSpecOf(scene: Scene, object: MovingObject): CurveSpec | null {
   return scene.curves.find((curve) => curve.id === object.curveId) ?? null;
 }
 
-const keyCache = new WeakMap<readonly OrientationKey[], readonly QuaternionKey[]>();
-
-/** The scene's ⟨frame, q⟩ keys as the core's ⟨time, q⟩ keys, time in frames (cached per array). */
-function quaternionKeysOf(keys: readonly OrientationKey[]): readonly QuaternionKey[] {
-  let converted = keyCache.get(keys);
-  if (converted === undefined) {
-    converted = keys.map((key) => ({ time: key.frame, q: key.q }));
-    keyCache.set(keys, converted);
-  }
-  return converted;
-}
-
 /**
  * The orientation at `frame`: in 'keys' mode with at least one key, the keys interpolated by the
  * spec's method (core `interpolateKeys`; before the first key and after the last the end key
- * holds), otherwise facing along the tangent (`facingRotation`). Always a unit quaternion: lerp's
- * chord, which leaves the unit sphere, is normalized here to draw the object (the same rotation
- * as nlerp); the raw chord is in the ghosts, where the lecture's point is shown.
+ * holds), otherwise facing along the tangent (core `facingRotation`). Always a unit quaternion:
+ * the rotation of sim/orientation/paths.ts `orientationAt`, the one the orientation views draw
+ * (lerp's chord, which leaves the unit sphere, normalized, with the core's one fallback where it
+ * passes through 0); the raw chord is in the ghosts, where the lecture's point is shown.
  */
 function orientationAt(spec: OrientationSpec, frame: number, tangent: Vec3): Quaternion {
-  if (spec.mode !== 'keys' || spec.keys.length === 0) return facingRotation(tangent);
-  const q = interpolateKeys(quaternionKeysOf(spec.keys), frame, spec.method, {
-    longPath: spec.longPath,
-  });
-  if (spec.method !== 'lerp') return q;
-  const norm = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  // The chord passes through 0 only between antipodal keys, which sign fixing rules out.
-  return norm > 0 ? [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm] : q;
+  const keyed = spec.mode === 'keys' ? orientationByMethod(spec, frame, spec.method) : null;
+  return keyed === null ? facingRotation(tangent) : keyed.rotation;
 }
 
 function ghostsAt(spec: OrientationSpec, frame: number): OrientationGhosts | null {
   if (!spec.ghosts || spec.mode !== 'keys' || spec.keys.length === 0) return null;
-  const keys = quaternionKeysOf(spec.keys);
+  const keys = timedKeys(spec);
   const options = { longPath: spec.longPath };
   return {
     lerp: interpolateKeys(keys, frame, 'lerp', options),
@@ -234,7 +199,7 @@ export interface Beads {
   readonly equalS: readonly Vec3[];
 }
 
-const beadCache = new WeakMap<CurveSpec, Map<number, Beads>>();
+const beadsByCount = memoPerValue((_spec: CurveSpec) => new Map<number, Beads>());
 
 /**
  * The lecture's first picture: `count` beads at equal Δu and `count` at equal Δs, both including
@@ -242,11 +207,7 @@ const beadCache = new WeakMap<CurveSpec, Map<number, Beads>>();
  * divide the loop into `count` equal steps instead. Cached per spec object and count.
  */
 export function beadsOfCurve(spec: CurveSpec, count: number): Beads {
-  let byCount = beadCache.get(spec);
-  if (byCount === undefined) {
-    byCount = new Map();
-    beadCache.set(spec, byCount);
-  }
+  const byCount = beadsByCount(spec);
   const cached = byCount.get(count);
   if (cached !== undefined) return cached;
   const curve = curveOf(spec);

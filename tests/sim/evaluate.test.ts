@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { adaptiveGaussArcLength } from '../../src/core/arc-length/adaptive-gauss';
 import type { Curve } from '../../src/core/curves/curve';
+import { rotationDifference } from '../../src/core/rotation/quaternion';
 import { rotateVector } from '../../src/core/rotation/rotate-vector';
 import { easeParabolic } from '../../src/core/speed/ease-parabolic';
 import { parameter } from '../../src/core/units';
@@ -13,13 +14,8 @@ import {
   defaultScene,
   sampleScenes,
 } from '../../src/sim/default-scene';
-import {
-  beadsOfCurve,
-  evaluateObject,
-  evaluateScene,
-  facingRotation,
-  tangentAt,
-} from '../../src/sim/evaluate';
+import { beadsOfCurve, evaluateObject, evaluateScene, tangentAt } from '../../src/sim/evaluate';
+import { orientationAt } from '../../src/sim/orientation/paths';
 import type { OrientationSpec, Quaternion, Scene } from '../../src/sim/scene';
 
 const sample = (id: string): Scene => sampleScenes.find((s) => s.id === id)!.scene;
@@ -139,6 +135,34 @@ describe('evaluateScene', () => {
     expect(norm(middle.ghosts!.lerp)).toBeLessThan(0.8);
   });
 
+  it('two equal keys, lerp, the long way round: a unit quaternion where the chord passes through 0', () => {
+    const base = sample('slerp');
+    const object = base.objects[0]!;
+    const key = object.orientation.keys[0]!.q;
+    const orientation: OrientationSpec = {
+      ...object.orientation,
+      mode: 'keys',
+      method: 'lerp',
+      longPath: true,
+      ghosts: true,
+      keys: [
+        { frame: 0, q: key },
+        { frame: 120, q: key },
+      ],
+    };
+    const scene = { ...base, objects: [{ ...object, orientation }] };
+    // The long way makes the second key −q: the chord (1 − 2t)·q is [0, 0, 0, 0] at frame 60.
+    const middle = evaluateScene(scene, 60).objects[0]!;
+    expect(norm(middle.ghosts!.lerp)).toBe(0);
+    expect(norm(middle.orientation)).toBeCloseTo(1, 15);
+    expect(rotationDifference(middle.orientation, key)).toBeLessThan(1e-15);
+    // The object and the orientation views show one rotation there (one fallback, in core).
+    expect(middle.orientation).toEqual(orientationAt(orientation, 60, 'lerp')!.rotation);
+    for (const frame of [0, 30, 59.999, 60.001, 90, 120]) {
+      expect(norm(evaluateScene(scene, frame).objects[0]!.orientation)).toBeCloseTo(1, 15);
+    }
+  });
+
   it('falls back to facing along the tangent in keys mode without keys, and has no ghosts', () => {
     const base = defaultScene();
     const object = base.objects[0]!;
@@ -214,26 +238,6 @@ describe('evaluateScene', () => {
     const state = evaluateScene(scene, 61);
     expect(state.objects).toHaveLength(128);
     for (const object of state.objects) expect(object.position.every(Number.isFinite)).toBe(true);
-  });
-});
-
-describe('facingRotation', () => {
-  it('turns +Z to any direction, including straight up and down (yaw 0 there)', () => {
-    const directions: Vec3[] = [
-      [0, 0, 1],
-      [0, 0, -1],
-      [1, 0, 0],
-      [0, 1, 0],
-      [0, -1, 0],
-      [0.6, -0.8, 0],
-      [0.48, 0.6, 0.64],
-    ];
-    for (const direction of directions) {
-      const q = facingRotation(direction);
-      expect(norm(q)).toBeCloseTo(1, 15);
-      rotateVector(q, [0, 0, 1]).forEach((x, i) => expect(x).toBeCloseTo(direction[i]!, 15));
-    }
-    expect(facingRotation([0, 1, 0])[2]).toBe(0);
   });
 });
 

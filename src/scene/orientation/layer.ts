@@ -18,7 +18,8 @@
  * scene value changes; a frame change moves the ghosts and current markers only.
  */
 import { Group, Quaternion as ThreeQuaternion, Vector3, type PerspectiveCamera } from 'three';
-import type { Quaternion } from '../../core/rotation/quaternion';
+import { IDENTITY, type Quaternion } from '../../core/rotation/quaternion';
+import { rotationVector } from '../../core/rotation/rotation-vector';
 import type { Vec3 } from '../../core/vector';
 import { evaluateObject } from '../../sim/evaluate';
 import type { MovingObject, Scene } from '../../sim/scene';
@@ -36,7 +37,6 @@ import {
 import {
   orientationAt,
   orientationPath,
-  rotationVector,
   sampleFrames,
   type OrientationAt,
 } from '../../sim/orientation/paths';
@@ -107,7 +107,7 @@ export function createOrientationLayer(): OrientationLayer {
   let objectId: string | null = null;
   let position: Vec3 = [0, 0, 0];
   /** What the S³ picture is relative to: the first key, or the orientation at frame 0. */
-  let reference: Quaternion = [1, 0, 0, 0];
+  let reference: Quaternion = IDENTITY;
   const ghostStates = new Map<GhostMethod, OrientationAt>();
   let lastUnit = -1;
   let ghostsDirty = true;
@@ -132,7 +132,7 @@ export function createOrientationLayer(): OrientationLayer {
       : null;
     sphere.setPath(samples, keys, chain);
 
-    reference = keys[0] ?? samples[0] ?? [1, 0, 0, 0];
+    reference = keys[0] ?? samples[0] ?? IDENTITY;
     const path = samples.map((q) => rotationVector(reference, q));
     const step = Math.max(1, Math.ceil(next.timeline.frames / MAX_FRAME_DOTS));
     const dots: Vec3[] = [];

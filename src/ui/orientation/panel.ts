@@ -21,7 +21,8 @@ import {
   METHOD_LABELS,
   ORIENTATION_METHODS,
 } from '../../sim/orientation/palette';
-import { angleFrom, orientationAt } from '../../sim/orientation/paths';
+import { angleFrom } from '../../core/rotation/rotation-vector';
+import { orientationAt } from '../../sim/orientation/paths';
 import type { AppContext, Panel } from '../context';
 import { button, checkbox, element, ensurePanelStyle, labelled } from '../plot/dom';
 import {

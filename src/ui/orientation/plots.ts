@@ -12,12 +12,8 @@
  */
 import type { OrientationMethod, OrientationSpec } from '../../sim/scene';
 import { METHOD_COLORS, METHOD_LABELS, ORIENTATION_METHODS } from '../../sim/orientation/palette';
-import {
-  angleFrom,
-  orientationPath,
-  sampleFrames,
-  type OrientationPath,
-} from '../../sim/orientation/paths';
+import { angleFrom } from '../../core/rotation/rotation-vector';
+import { orientationPath, sampleFrames, type OrientationPath } from '../../sim/orientation/paths';
 import { createPlot, type Plot, type PlotPoint, type PlotSeries } from '../plot/plot';
 
 const DEGREES_PER_RADIAN = 180 / Math.PI;

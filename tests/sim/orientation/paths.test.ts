@@ -5,11 +5,9 @@ import { describe, expect, it } from 'vitest';
 import { Quaternion as ThreeQuaternion } from 'three';
 import type { OrientationSpec, Quaternion } from '../../../src/sim/scene';
 import {
-  angleFrom,
   angularSpeedAt,
   orientationAt,
   orientationPath,
-  rotationVector,
   sampleFrames,
 } from '../../../src/sim/orientation/paths';
 import { rotationDegrees } from '../../../src/sim/orientation/presets';
@@ -38,31 +36,6 @@ describe('sampleFrames', () => {
     expect(frames.length).toBe(481);
     expect(frames[0]).toBe(0);
     expect(frames.at(-1)).toBe(100_000);
-  });
-});
-
-describe('rotationVector: S³ as the ball of radius 2π', () => {
-  it('is θ·n for a rotation by θ about n, relative to the reference', () => {
-    const q = rotationDegrees([0, 0, 1], 90);
-    const r = rotationVector(IDENTITY, q);
-    expect(r[0]).toBeCloseTo(0, 15);
-    expect(r[2]).toBeCloseTo(Math.PI / 2, 14);
-    // Relative to a reference: q₁*·q₂ for two rotations about one axis is their difference.
-    const relative = rotationVector(rotationDegrees([0, 0, 1], 30), q);
-    expect(relative[2]).toBeCloseTo(60 * DEGREE, 14);
-  });
-
-  it('sends −q to the opposite side at 2π − θ: the other sheet of the double cover', () => {
-    const q = rotationDegrees([0, 1, 0], 170);
-    const minus: Quaternion = [-q[0], -q[1], -q[2], -q[3]];
-    expect(rotationVector(IDENTITY, q)[1]).toBeCloseTo(170 * DEGREE, 14);
-    expect(rotationVector(IDENTITY, minus)[1]).toBeCloseTo(-190 * DEGREE, 14);
-    expect(angleFrom(IDENTITY, minus)).toBeCloseTo(190 * DEGREE, 14);
-  });
-
-  it('keeps full accuracy near the identity, where acos would lose half the digits', () => {
-    const tiny = 1e-9;
-    expect(angleFrom(IDENTITY, rotationDegrees([1, 0, 0], tiny / DEGREE))).toBeCloseTo(tiny, 22);
   });
 });
 
