@@ -24,13 +24,9 @@ import {
   type Vector3,
   type PerspectiveCamera,
 } from 'three';
-import {
-  fitBSpline,
-  fittedPosition,
-  type BSplineFit,
-  type BSplineFitSuccess,
-} from '../../core/fitting/bspline-fit';
+import { fittedPosition, type BSplineFitSuccess } from '../../core/fitting/bspline-fit';
 import type { Vec3 } from '../../core/vector';
+import { fitOf } from '../../sim/fitting/edits';
 import type { FitSpec, Scene } from '../../sim/scene';
 import type { LayerContext, SceneLayer } from '../layer';
 import { screenUnit } from '../screen-scale';
@@ -56,25 +52,6 @@ export interface FitLayer extends SceneLayer {
   beforeRender(camera: PerspectiveCamera, target: Vector3): void;
   /** What is drawn now (copies; for tests). */
   state(): FitLayerState;
-}
-
-const fits = new WeakMap<FitSpec, BSplineFit>();
-function fitOf(spec: FitSpec): BSplineFit {
-  let fit = fits.get(spec);
-  if (fit === undefined) {
-    try {
-      fit = fitBSpline(spec.samples, {
-        order: spec.order,
-        controlPoints: spec.controlPoints,
-        solver: spec.solver,
-      });
-    } catch {
-      // A scene that passed the schema has finite samples; anything else draws no fit.
-      fit = { ok: false, reason: 'invalid-order', message: 'the samples cannot be fitted' };
-    }
-    fits.set(spec, fit);
-  }
-  return fit;
 }
 
 function setLine(geometry: BufferGeometry, points: readonly Vec3[]): void {

@@ -29,7 +29,7 @@ import {
   type Object3D,
 } from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { dot, isFiniteQuaternion, negate, normalize } from '../../core/rotation/quaternion';
+import { dot, negate, normalizeQuaternionOr } from '../../core/rotation/quaternion';
 import { evaluateObject } from '../../sim/evaluate';
 import { setObjectKeyRotation } from '../../sim/orientation/edits';
 import type { ObjectShape, Scene } from '../../sim/scene';
@@ -140,8 +140,8 @@ export function createOrientationGizmo(viewport: Viewport, store: SceneStore): O
     const current = resolve(store.scene);
     if (gesture === null || current === null) return;
     const turned = fromThreeQuaternion(proxy.quaternion);
-    const unit = isFiniteQuaternion(turned) ? normalize(turned) : null;
-    if (unit === null) return;
+    // A proxy turned to no direction (never seen) keeps the key: the same q is no edit.
+    const unit = normalizeQuaternionOr(turned, current.key.q);
     // q and −q are one rotation: keep the sign of the key being replaced, so the stored numbers
     // (the panel's axis–angle, the link) change as little as the drag did, never by a sign flip.
     const q = dot(unit, current.key.q) < 0 ? negate(unit) : unit;

@@ -13,6 +13,7 @@ import {
 } from '../../core/fitting/bspline-fit';
 import { LECTURE_FIT_DEFAULTS, LECTURE_FIT_SAMPLES } from '../../core/fitting/lecture-example';
 import { distance, type Vec3 } from '../../core/vector';
+import { memoPerValue } from '../memo';
 import type { FitSpec, Scene } from '../scene';
 import { SCENE_LIMITS } from '../schema';
 
@@ -114,21 +115,22 @@ export function setShape(fit: FitSpec, order: number, controlPoints: number): Fi
   };
 }
 
-const fits = new WeakMap<FitSpec, BSplineFit>();
-
-/** The fit a FitSpec describes (cached per spec object: scenes are immutable). */
-export function fitOf(fit: FitSpec): BSplineFit {
-  let result = fits.get(fit);
-  if (result === undefined) {
-    result = fitBSpline(fit.samples, {
+/**
+ * The fit a FitSpec describes (core `fitBSpline`, cached per spec object: scenes are immutable),
+ * shared by the fitting panel and the fit layer. A scene that passed the schema has finite
+ * samples; anything else (the core's RangeError) is a failed fit that draws nothing.
+ */
+export const fitOf = memoPerValue((fit: FitSpec): BSplineFit => {
+  try {
+    return fitBSpline(fit.samples, {
       order: fit.order,
       controlPoints: fit.controlPoints,
       solver: fit.solver,
     });
-    fits.set(fit, result);
+  } catch {
+    return { ok: false, reason: 'invalid-order', message: 'the samples cannot be fitted' };
   }
-  return result;
-}
+});
 
 /**
  * How far the fitted path swings away from the straight segments between consecutive samples
