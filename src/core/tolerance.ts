@@ -174,3 +174,44 @@ export const SEGMENT_PARALLEL_SINE = 1e-12;
  * kernel summing to 1 (a signed kernel whose in-range taps cancel) and the input sample is kept.
  */
 export const KERNEL_WEIGHT_SUM_FLOOR = 1e-12;
+
+/**
+ * A reflection vector v with v·v at or below 1e-300 is not used by the double-reflection step:
+ * 2/(v·v) would overflow to Infinity (and Infinity·0 is NaN). Such a v is 1e-150 long, far below
+ * round-off of any drawn curve, so dropping the reflection changes nothing visible.
+ */
+export const REFLECTION_MIN_SQUARED_LENGTH = 1e-300;
+
+// ── Surfaces (core/surface) ─────────────────────────────────────────────────────────────────
+
+/**
+ * Newton on the plane-cut equation g(μ) = y − f(x, z) stops at |g| ≤ this × (1 + |f|): about 50 ε
+ * relative, a few ulps above where evaluating f itself rounds, so the quadratic convergence is
+ * not spent chasing round-off.
+ */
+export const PLANE_CUT_NEWTON_TOLERANCE = 1e-14;
+
+/**
+ * The plane-cut line along w must cross the surface: g_μ = w·(−f_x, 1, −f_z) below this means it
+ * grazes it (the cut folds over, or the surface is near vertical there) and the trace stops.
+ */
+export const PLANE_CUT_MIN_SLOPE = 1e-8;
+
+/**
+ * Steepest descent has arrived at a minimum when |∇f| falls below this (a slope of 1e-9: the
+ * direction −∇f/|∇f| is then dominated by round-off of f's derivatives, ~1e-16 × |f|/h).
+ */
+export const DESCENT_GRADIENT_FLOOR = 1e-9;
+
+/**
+ * Conjugate gradients (heat method) stop at ‖r‖ ≤ this × ‖b‖: 1e-10 leaves the distance field
+ * exact to far below the O(h) discretization error of the method, in ~1.5× the iterations of 1e-6.
+ */
+export const CONJUGATE_GRADIENT_TOLERANCE = 1e-10;
+
+/**
+ * A transported normal whose component along the new tangent exceeds this is made perpendicular
+ * again. Double reflection keeps |r·T| at round-off (≈1e-16) on every smooth sampling; only a
+ * cusp sampled from both sides (T reverses, a reflection is skipped) leaves a larger one.
+ */
+export const TRANSPORTED_NORMAL_ALONG_TANGENT = 1e-12;
