@@ -6,12 +6,14 @@
  * result is cached per description object in a WeakMap: an unchanged curve costs nothing per
  * frame, an edited one (a new object) is rebuilt once, and dropped ones are collected.
  */
-import type { ArcLengthParametrization } from '../core/arc-length/parametrization';
+import {
+  createArcLengthParametrization,
+  type ArcLengthParametrization,
+} from '../core/arc-length/parametrization';
 import { createSpline, type SplineCurve } from '../core/curves/spline';
 import type { DistanceTime } from '../core/speed/distance-time';
 import { createDistanceTime } from '../core/speed/speed-function';
 import type { CurveSpec, SpeedSpec } from './scene';
-import { createSafeParametrization } from './stationary-pieces';
 
 const curves = new WeakMap<CurveSpec, SplineCurve>();
 const parametrizations = new WeakMap<CurveSpec, ArcLengthParametrization>();
@@ -37,12 +39,12 @@ export function curveOf(spec: CurveSpec): SplineCurve {
  * The arc-length parametrization of a spec's curve (core `createArcLengthParametrization` with
  * its default tolerance: |u(s) − exact| ≲ 1e-11, length to ~1e-15 relative), cached per spec
  * object, so the view and every object on the curve share one table. Pieces where the curve
- * stands still (a repeated point) are taken out first (stationary-pieces.ts).
+ * stands still (a repeated point) get no cell in the core's table (s(u) stands still there).
  */
 export function parametrizationOf(spec: CurveSpec): ArcLengthParametrization {
   let parametrization = parametrizations.get(spec);
   if (parametrization === undefined) {
-    parametrization = createSafeParametrization(curveOf(spec));
+    parametrization = createArcLengthParametrization(curveOf(spec));
     parametrizations.set(spec, parametrization);
   }
   return parametrization;

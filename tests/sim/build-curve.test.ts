@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/core/curves/spline';
+import { arcLength } from '../../src/core/units';
 import { cssCubicBezier } from '../../src/core/speed/css-cubic-bezier';
 import { easeSine } from '../../src/core/speed/ease-sine';
 import { easeSineCruise } from '../../src/core/speed/ease-sine-cruise';
@@ -27,6 +28,29 @@ describe('curveOf', () => {
     expect(curveOf(moved)).not.toBe(curveOf(spec));
     expect(curveOf(moved).point(0)[0]).toBe(spec.points[0]![0] + 1);
     expect(parametrizationOf(moved).length).toBeCloseTo(parametrizationOf(spec).length, 12);
+  });
+});
+
+describe('parametrizationOf', () => {
+  it('is the core parametrization, also for a curve that stands still on a piece', () => {
+    // A double click: the first Bézier piece is four equal points (the core skips it).
+    const spec = createCurveSpec({
+      type: 'bezier',
+      points: [
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [1, 0, 0],
+        [2, 0, 0],
+        [3, 0, 0],
+      ],
+    });
+    const p = parametrizationOf(spec);
+    expect(p).toBe(parametrizationOf(spec));
+    expect(p.curve).toBe(curveOf(spec));
+    expect(Math.abs(p.length - 3)).toBeLessThanOrEqual(3e-15);
+    expect(p.pointAtArcLength(arcLength(1.5))[0]).toBeCloseTo(1.5, 13);
   });
 });
 

@@ -44,9 +44,12 @@
  * bisection) on every benchmark curve. The length L is the sum of the cells' Gauss sums: relative
  * error ~1e-14.
  *
- * Degenerate input: a curve of length 0 (all control points equal) has L = 0, s(u) = 0 and
- * u(s) = 0 for every s (every u names the same point; 0 is its start). A stationary piece inside
- * the curve (repeated polyline points) has no length, so u(s) jumps across it (to its start).
+ * Degenerate input: a stationary piece (a piece between breakpoints where |P′| ≤
+ * RELATIVE_SPEED_ZERO × the first pass's length at every first-pass sample: repeated polyline
+ * points, a Bézier piece of four equal points) gets no cell, at no cost beyond the first pass:
+ * s(u) is constant on it and u(s) steps over it to where the next moving piece starts. A curve of
+ * length 0 (all control points equal) therefore has no cells, L = 0, s(u) = 0 and u(s) = 0 for
+ * every s (every u names the same point; 0 is its start).
  * s outside [0, L] and u outside [0, 1] are clamped (three.js returns NaN past the end).
  * NaN or ±Infinity raise a RangeError.
  */
@@ -657,9 +660,14 @@ class Builder {
             ? this.node(b, true, (b - a) / perPiece)
             : this.node(a + ((b - a) * (k + 1)) / perPiece, false, 0);
         nodes.push(end);
-        estimate += cuspPlausible(start, end)
-          ? 0.5 * (end.u - start.u) * (start.speed + end.speed)
-          : this.sample(start.u, end.u, PIECE_SCRATCH, NODE_COUNT * (i * perPiece + k));
+        const from = NODE_COUNT * (i * perPiece + k);
+        if (cuspPlausible(start, end)) {
+          estimate += 0.5 * (end.u - start.u) * (start.speed + end.speed);
+          // Not sampled: marked as moving for `stationary`.
+          for (let j = 0; j < NODE_COUNT; j++) PIECE_SCRATCH[from + j] = Infinity;
+        } else {
+          estimate += this.sample(start.u, end.u, PIECE_SCRATCH, from);
+        }
         start = end;
       }
     }
@@ -669,6 +677,11 @@ class Builder {
       const a = breakpoints[i] as number;
       const b = breakpoints[i + 1] as number;
       if (!(b > a)) continue;
+      if (this.stationary(nodes, n, i * perPiece, perPiece)) {
+        // No length to map: no cell, so s(u) stands still across it and u(s) steps over it.
+        n += perPiece + 1;
+        continue;
+      }
       for (let k = 0; k < perPiece; k++) {
         const start = nodes[n] as Node;
         const end = nodes[n + 1] as Node;
@@ -690,6 +703,23 @@ class Builder {
       }
       n++;
     }
+  }
+
+  /**
+   * Whether the piece whose first-pass cells start at nodes[n] and PIECE_SCRATCH cell `cell` stands
+   * still: |P′| ≤ zeroSpeed at every boundary node and every sampled Gauss node of its cells
+   * (4 · 7 + 5 or 2 · 7 + 3 points; a stationary piece has P′ · P″ = 0, never looks like a cusp
+   * and is sampled whole). |P′|² of a polynomial piece of degree ≤ 8 vanishing at that many
+   * points is ≡ 0. A moving piece taken for stationary (speed ≲ 1e-12 · L at every sample, or a
+   * curve not polynomial) loses its own length, of order zeroSpeed · (its width).
+   */
+  private stationary(nodes: readonly Node[], n: number, cell: number, cells: number): boolean {
+    const zero = this.zeroSpeed;
+    for (let k = 0; k <= cells; k++) if ((nodes[n + k] as Node).speed > zero) return false;
+    for (let j = NODE_COUNT * cell, end = NODE_COUNT * (cell + cells); j < end; j++) {
+      if ((PIECE_SCRATCH[j] as number) > zero) return false;
+    }
+    return true;
   }
 
   /** Cut [a, b] at the cusp u = c and refine both sides (at `depth` + 1). */

@@ -10,6 +10,7 @@ import { createCatmullRom } from '../../../src/core/curves/catmull-rom';
 import type { Curve } from '../../../src/core/curves/curve';
 import { createHelix } from '../../../src/core/curves/helix';
 import { createPolyline } from '../../../src/core/curves/polyline';
+import { createSpline } from '../../../src/core/curves/spline';
 import type { ArcLength, Parameter } from '../../../src/core/units';
 import type { Vec3 } from '../../../src/core/vector';
 import {
@@ -206,12 +207,78 @@ describe('createArcLengthParametrization: degenerate input', () => {
     expect(p.pointAtArcLength(s(0.3))).toEqual(point);
   });
 
+  it('a curve of no point, one point or all points equal: length 0, built at once', () => {
+    for (const points of [
+      [],
+      [[1, 2, 3]],
+      [
+        [2, 2, 2],
+        [2, 2, 2],
+        [2, 2, 2],
+      ],
+    ] as const) {
+      const p = createArcLengthParametrization(createSpline({ type: 'catmull-rom', points }));
+      expect(p.length).toBe(0);
+      expect(p.parameterAtArcLength(s(5))).toBe(0);
+      expect(p.arcLengthAt(u(0.7))).toBe(0);
+      expect(p.pointAtArcLength(s(0))).toEqual(points[0] ?? [0, 0, 0]);
+      // Only the first pass: no cell of zero speed is refined (the budget is 20,000).
+      expect(p.evaluations.firstDerivatives).toBeLessThan(100);
+    }
+  });
+
+  it('a piecewise Bézier whose first cubic is four equal points: that piece is skipped exactly', () => {
+    // Second piece: the gentle cubic on u ∈ [½, 1], so u(s) = ½ + ½ u_gentle(s).
+    const curve = createSpline({
+      type: 'bezier',
+      bezier: { mode: 'piecewise-cubic' },
+      points: [[0, 0, 0], [0, 0, 0], [0, 0, 0], ...GENTLE_POINTS],
+    });
+    const gentle = gentleCubic();
+    const p = createArcLengthParametrization(curve);
+    const exact = adaptiveGaussArcLength(gentle, u(0), u(1), { tolerance: 1e-15 }).value;
+    expect(Math.abs(p.length - exact)).toBeLessThanOrEqual(1e-14 * exact);
+    expect(p.evaluations.firstDerivatives).toBeLessThan(400);
+    for (const fraction of [0, 0.1, 0.37, 0.5, 0.83, 1]) {
+      const reference = bisectionParameter(gentle, s(fraction * exact));
+      if (!reference.ok) throw new Error('reference failed');
+      const got = p.parameterAtArcLength(s(fraction * exact));
+      expect(Math.abs(got - (0.5 + 0.5 * reference.value))).toBeLessThanOrEqual(1e-11);
+    }
+    // On the stationary piece s(u) = 0.
+    expect(p.arcLengthAt(u(0.25))).toBe(0);
+  });
+
+  it('a piecewise Bézier of a standing piece and a straight one: length 3, u(s) linear', () => {
+    const p = createArcLengthParametrization(
+      createSpline({
+        type: 'bezier',
+        bezier: { mode: 'piecewise-cubic' },
+        points: [
+          [0, 0, 0],
+          [0, 0, 0],
+          [0, 0, 0],
+          [0, 0, 0],
+          [1, 0, 0],
+          [2, 0, 0],
+          [3, 0, 0],
+        ],
+      }),
+    );
+    expect(Math.abs(p.length - 3)).toBeLessThanOrEqual(3e-15);
+    for (const x of [0, 0.4, 1.5, 2.9, 3]) {
+      expect(Math.abs(p.parameterAtArcLength(s(x)) - (0.5 + x / 6))).toBeLessThanOrEqual(1e-14);
+    }
+    expect(p.pointAtArcLength(s(1.5))[0]).toBeCloseTo(1.5, 13);
+  });
+
   it('a straight run: s is proportional to u (to rounding)', () => {
     const line = createPolyline([
       [0, 0, 0],
       [3, 4, 0],
     ]);
     const p = createArcLengthParametrization(line);
+    expect(p.curve).toBe(line);
     expect(p.length).toBeCloseTo(5, 12);
     for (const x of [0, 0.25, 0.9, 1]) expect(p.parameterAtArcLength(s(5 * x))).toBeCloseTo(x, 13);
   });
@@ -228,6 +295,29 @@ describe('createArcLengthParametrization: degenerate input', () => {
     expect(p.parameterAtArcLength(s(0.5))).toBeCloseTo(1 / 6, 14);
     expect(p.parameterAtArcLength(s(1.5))).toBeCloseTo(5 / 6, 14);
     expect(p.pointAtArcLength(s(1.5))[0]).toBeCloseTo(1.5, 14);
+  });
+
+  it('a polyline through repeated points, first and inside: s(u) stands still on them', () => {
+    const line = createPolyline([
+      [0, 0, 0],
+      [0, 0, 0],
+      [1, 0, 0],
+      [1, 0, 0],
+      [1, 1, 0],
+    ]);
+    const p = createArcLengthParametrization(line);
+    expect(Math.abs(p.length - 2)).toBeLessThanOrEqual(4e-15);
+    // Segment 1 (u ∈ [¼, ½]) runs along x, segment 3 (u ∈ [¾, 1]) along y.
+    expect(p.parameterAtArcLength(s(0.5))).toBeCloseTo(0.375, 14);
+    expect(p.parameterAtArcLength(s(1.5))).toBeCloseTo(0.875, 14);
+    expect(p.pointAtArcLength(s(1.5))[1]).toBeCloseTo(0.5, 14);
+    expect(p.arcLengthAt(u(0.375))).toBeCloseTo(0.5, 14);
+    // On the stationary pieces s(u) is constant: 0 before the first move, 1 at the corner.
+    expect(p.arcLengthAt(u(0.1))).toBe(0);
+    expect(p.arcLengthAt(u(0.6))).toBeCloseTo(1, 14);
+    // u(0) before a standing first piece is where the first moving piece starts.
+    expect(p.parameterAtArcLength(s(0))).toBe(0.25);
+    expect(p.evaluations.firstDerivatives).toBeLessThan(200);
   });
 
   it('a cusp inside (⅓): cells split there and u(s) stays monotone across it', () => {
