@@ -57,6 +57,12 @@ export interface BSplineFitOptions {
   readonly solver: FitSolver;
   /** Clamped knots (the curve starts at B₀ and ends at Bₙ₋₁); true by default. */
   readonly clamped?: boolean;
+  /**
+   * Called with the fraction done (0 < f ≤ 1) as the QR proceeds, column by column, for a
+   * progress bar when the fit runs in a worker (src/sim/work). Not called for a fit refused
+   * before the factorization.
+   */
+  readonly onProgress?: (fraction: number) => void;
 }
 
 export interface BSplineFitSuccess {
@@ -198,7 +204,13 @@ export function fitBSpline(
   const parameters = times.map(toParameter);
   const matrix = designMatrix(knots, order, parameters);
   const positions = samples.map((s) => [s.p[0], s.p[1], s.p[2]]);
-  const qr = householderLeastSquares(matrix, positions);
+  const onProgress = options.onProgress;
+  // Column j of the QR costs ∝ (n − j)²: report the share of the total done so far.
+  const qr = householderLeastSquares(
+    matrix,
+    positions,
+    onProgress && ((done, total) => onProgress(1 - ((total - done) / total) ** 2)),
+  );
   const conditionNumber = upperTriangularConditionEstimate(qr.r);
   if (!(conditionNumber <= LEAST_SQUARES_MAX_CONDITION)) {
     return singular(

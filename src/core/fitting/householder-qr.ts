@@ -17,7 +17,15 @@ export interface QrSolve {
   readonly r: number[][];
 }
 
-export function householderLeastSquares(a: Matrix, b: Matrix): QrSolve {
+/**
+ * `onColumn(j + 1, n)` is called after each of the n reflections (the QR's cost is spread evenly
+ * enough over them for a progress bar: column j costs ∝ (m − j)(n − j)).
+ */
+export function householderLeastSquares(
+  a: Matrix,
+  b: Matrix,
+  onColumn?: (done: number, total: number) => void,
+): QrSolve {
   const m = a.length;
   const n = a[0]?.length ?? 0;
   const c = b[0]?.length ?? 0;
@@ -52,6 +60,7 @@ export function householderLeastSquares(a: Matrix, b: Matrix): QrSolve {
     reflect(right, c, 0);
     work[j]![j] = alpha;
     for (let i = j + 1; i < m; i++) work[i]![j] = 0;
+    onColumn?.(j + 1, n);
   }
   const r = work.slice(0, n).map((row) => row.slice());
   const solution = right.slice(0, n).map((row) => row.slice());

@@ -325,3 +325,23 @@ describe('fitBSpline', () => {
     expect(wiggle(7)).toBeGreaterThan(wiggle(2));
   });
 });
+
+describe('fitBSpline progress', () => {
+  it('reports one rising fraction per QR column, ending at exactly 1, and the same fit', () => {
+    const samples = Array.from({ length: 60 }, (_, j) => ({
+      t: j,
+      p: [Math.cos(j / 9), Math.sin(j / 7), j / 60] as const,
+    }));
+    const options = { order: 4, controlPoints: 12, solver: 'qr' } as const;
+    const fractions: number[] = [];
+    const fit = fitBSpline(samples, { ...options, onProgress: (f) => fractions.push(f) });
+    expect(fractions).toHaveLength(12);
+    // Column j of 12 done: 1 − ((12 − j)/12)², the share of the (n − j)² cost.
+    expect(fractions[0]).toBeCloseTo(1 - (11 / 12) ** 2, 15);
+    expect(fractions.at(-1)).toBe(1);
+    for (let i = 1; i < fractions.length; i++) {
+      expect(fractions[i]!).toBeGreaterThan(fractions[i - 1]!);
+    }
+    expect(fit).toEqual(fitBSpline(samples, options));
+  });
+});
