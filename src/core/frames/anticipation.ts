@@ -7,11 +7,10 @@
 import type { ArcLengthParametrization } from '../arc-length/parametrization';
 import { requireFinite } from '../errors';
 import { FRAME_RELATIVE_SPEED_ZERO } from '../tolerance';
-import { arcLength } from '../units';
 import { length, sub, type Vec3 } from '../vector';
 import { aheadArcLength } from './banking';
-import type { Frame } from './frame';
-import { samplePathAt } from './samples';
+import { unitVector, type Frame } from './frame';
+import { pointAt, samplePathAt } from './samples';
 import { upVectorFrame } from './up-vector';
 
 export type AnticipationStatus = 'ok' | 'target-at-object' | 'tangent-parallel-to-up';
@@ -41,15 +40,14 @@ export function anticipationFrameAt(
 ): AnticipationFrame {
   requireFinite(lookAhead, 'lookAhead');
   const here = samplePathAt(path, s);
-  const target = path.pointAtArcLength(
-    arcLength(aheadArcLength(path.length, here.s, lookAhead, options.closed ?? false)),
+  const target = pointAt(
+    path,
+    aheadArcLength(path.length, here.s, lookAhead, options.closed ?? false),
   );
   const toward = sub(target, here.position);
   const distance = length(toward);
   const atObject = !(distance > FRAME_RELATIVE_SPEED_ZERO * (path.length as number));
-  const direction: Vec3 = atObject
-    ? here.tangent
-    : [toward[0] / distance, toward[1] / distance, toward[2] / distance];
+  const direction: Vec3 = (atObject ? null : unitVector(toward)) ?? here.tangent;
   const framed = upVectorFrame(direction, options.up ?? [0, 1, 0], options.previous);
   return {
     frame: framed.frame,

@@ -16,8 +16,9 @@
  * frames stay orthonormal (measured drift ≲ 1e-15 after 10⁴ steps), and running the samples
  * backwards undoes every step (H₁ is its own inverse and the backward H₂ is H₁H₂H₁).
  */
+import { REFLECTION_MIN_SQUARED_LENGTH, TRANSPORTED_NORMAL_ALONG_TANGENT } from '../tolerance';
 import { cross, type Vec3 } from '../vector';
-import type { Frame } from './frame';
+import { frameFromTangentAndNormal, type Frame } from './frame';
 import { startNormal } from './rotation-method';
 
 /**
@@ -25,7 +26,8 @@ import { startNormal } from './rotation-method';
  * Degenerate steps: where x₁ = x₀ (a repeated sample, a stationary stretch) the first reflection
  * is along T₀ instead, the chord's limit direction on a smooth curve; the two reflections are then
  * the smallest rotation taking T₀ to T₁ (the rotation method's step), so the frame stays a proper
- * rotation of the last one. Where T₁ = H₁T₀ the second reflection is skipped (the identity).
+ * rotation of the last one. Where T₁ = H₁T₀ the second reflection is skipped (the paper's rule);
+ * reflection vectors with v·v ≤ `REFLECTION_MIN_SQUARED_LENGTH` count as zero (2/(v·v) overflows).
  */
 export function doubleReflectionStep(
   position0: Vec3,
@@ -38,7 +40,7 @@ export function doubleReflectionStep(
   let v1y = position1[1] - position0[1];
   let v1z = position1[2] - position0[2];
   let c1 = v1x * v1x + v1y * v1y + v1z * v1z;
-  if (!(c1 > 0)) {
+  if (!(c1 > REFLECTION_MIN_SQUARED_LENGTH)) {
     v1x = tangent0[0];
     v1y = tangent0[1];
     v1z = tangent0[2];
@@ -50,7 +52,7 @@ export function doubleReflectionStep(
   let tx = tangent0[0];
   let ty = tangent0[1];
   let tz = tangent0[2];
-  if (c1 > 0) {
+  if (c1 > REFLECTION_MIN_SQUARED_LENGTH) {
     const kr = (2 / c1) * (v1x * rx + v1y * ry + v1z * rz);
     rx -= kr * v1x;
     ry -= kr * v1y;
@@ -64,7 +66,7 @@ export function doubleReflectionStep(
   const v2y = tangent1[1] - ty;
   const v2z = tangent1[2] - tz;
   const c2 = v2x * v2x + v2y * v2y + v2z * v2z;
-  if (c2 > 0) {
+  if (c2 > REFLECTION_MIN_SQUARED_LENGTH) {
     const k = (2 / c2) * (v2x * rx + v2y * ry + v2z * rz);
     rx -= k * v2x;
     ry -= k * v2y;
@@ -77,7 +79,9 @@ export function doubleReflectionStep(
  * Rotation-minimizing frames by double reflection at the samples (`positions[i]`, unit
  * `tangents[i]`), in path order. The first normal is `initialNormal` made perpendicular to T₀
  * (default `perpendicularNormal(T₀)`, the same start as three.js and the rotation method).
- * Binormal Bᵢ = Tᵢ × rᵢ. Both lists must have the same length (RangeError otherwise).
+ * Binormal Bᵢ = Tᵢ × rᵢ. A normal left with a component along its tangent above
+ * `TRANSPORTED_NORMAL_ALONG_TANGENT` (only at a cusp sampled from both sides) is made
+ * perpendicular again. Both lists must have the same length (RangeError otherwise).
  */
 export function doubleReflectionFrames(
   positions: readonly Vec3[],
@@ -104,6 +108,11 @@ export function doubleReflectionFrames(
       positions[i] as Vec3,
       tangent,
     );
+    const along = reference[0] * tangent[0] + reference[1] * tangent[1] + reference[2] * tangent[2];
+    if (Math.abs(along) > TRANSPORTED_NORMAL_ALONG_TANGENT) {
+      const repaired = frameFromTangentAndNormal(tangent, reference);
+      reference = repaired ? repaired.normal : startNormal(tangent);
+    }
     frames.push({ tangent, normal: reference, binormal: cross(tangent, reference) });
   }
   return frames;

@@ -30,21 +30,42 @@ export interface FrameSample extends Frame {
 }
 
 /**
- * The frame with tangent T and the part of `normal` across T, normalized (one Gram–Schmidt step).
+ * The unit vector along v, or `null` for v = 0 (or a non-finite v). Divides by the largest
+ * component first, so vectors as short as 1e-300 or as long as 1e300 (whose squared length
+ * under- or overflows) still give a unit vector to a few ulps.
+ */
+export function unitVector(v: Vec3): Vec3 | null {
+  const m = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
+  if (!(m > 0 && m < Infinity)) return null;
+  const x = v[0] / m;
+  const y = v[1] / m;
+  const z = v[2] / m;
+  const l = Math.sqrt(x * x + y * y + z * z);
+  return [x / l, y / l, z / l];
+}
+
+/**
+ * The frame with tangent T and the part of `normal` across T, normalized (Gram–Schmidt, twice).
  * `tangent` must be unit; `normal` must not be parallel to it (the caller checks: this returns
  * `null` when |normal − (normal·T)T| is 0).
  */
 export function frameFromTangentAndNormal(tangent: Vec3, normal: Vec3): Frame | null {
+  const once = acrossTangent(tangent, normal);
+  if (once === null) return null;
+  // A second pass ("twice is enough", Giraud et al. 2005): where normal is nearly along the
+  // tangent the first difference cancels and leaves a component along T of ≈ ε/sin; the second
+  // removes it, so the frame is orthonormal to a few ulps whatever the angle.
+  const unitNormal = acrossTangent(tangent, once) ?? once;
+  return { tangent, normal: unitNormal, binormal: cross(tangent, unitNormal) };
+}
+
+function acrossTangent(tangent: Vec3, normal: Vec3): Vec3 | null {
   const along = dot(normal, tangent);
-  const n: Vec3 = [
+  return unitVector([
     normal[0] - along * tangent[0],
     normal[1] - along * tangent[1],
     normal[2] - along * tangent[2],
-  ];
-  const l = length(n);
-  if (!(l > 0)) return null;
-  const unitNormal: Vec3 = [n[0] / l, n[1] / l, n[2] / l];
-  return { tangent, normal: unitNormal, binormal: cross(tangent, unitNormal) };
+  ]);
 }
 
 /**
@@ -134,3 +155,9 @@ export function frameMatrix(frame: Frame): RotationMatrix {
 export function frameOrientation(frame: Frame): Quaternion {
   return fromRotationMatrix(frameMatrix(frame));
 }
+
+/** Whether all nine components of the frame are finite numbers (the properties' no-NaN check). */
+export const isFiniteFrame = (frame: Frame): boolean =>
+  [frame.tangent, frame.normal, frame.binormal].every(
+    (v) => Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]),
+  );

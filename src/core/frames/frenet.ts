@@ -39,18 +39,21 @@ export function frenetFrame(
   secondDerivative: Vec3,
   pathLength: number,
 ): Frame | null {
-  const speed = length(firstDerivative);
-  if (!(speed > 0)) return null;
-  const binormalDirection = cross(firstDerivative, secondDerivative);
+  // On P′/m and P″/m (m = largest component of P′): κL = |a × b|/|a|³ · L/m, no under/overflow.
+  const m = Math.max(
+    Math.abs(firstDerivative[0]),
+    Math.abs(firstDerivative[1]),
+    Math.abs(firstDerivative[2]),
+  );
+  if (!(m > 0 && m < Infinity)) return null;
+  const a: Vec3 = [firstDerivative[0] / m, firstDerivative[1] / m, firstDerivative[2] / m];
+  const b: Vec3 = [secondDerivative[0] / m, secondDerivative[1] / m, secondDerivative[2] / m];
+  const speed = length(a);
+  const binormalDirection = cross(a, b);
   const bendLength = length(binormalDirection);
-  if (!((bendLength * pathLength) / (speed * speed * speed) >= FRENET_RELATIVE_CURVATURE)) {
-    return null;
-  }
-  const w: Vec3 = [
-    firstDerivative[0] / speed,
-    firstDerivative[1] / speed,
-    firstDerivative[2] / speed,
-  ];
+  const relativeCurvature = ((bendLength / (speed * speed * speed)) * pathLength) / m;
+  if (!(bendLength > 0 && relativeCurvature >= FRENET_RELATIVE_CURVATURE)) return null;
+  const w: Vec3 = [a[0] / speed, a[1] / speed, a[2] / speed];
   const u: Vec3 = [
     binormalDirection[0] / bendLength,
     binormalDirection[1] / bendLength,

@@ -24,3 +24,4 @@ export {
 export * from './anticipation';
 export * from './twist';
 export { helixFrenetFrame, helixRotationMinimizingFrame } from './helix-frame';
+export * from './frame-track';

@@ -10,9 +10,9 @@
  * (measured ≈ 2.0 on a helix, tests/core/frames/convergence.test.ts). Orthonormal to round-off
  * (each step is an exact rotation up to a few ulps).
  */
-import { MACHINE_EPSILON } from '../tolerance';
+import { MACHINE_EPSILON, PARALLEL_UNIT_VECTORS_SINE } from '../tolerance';
 import { cross, dot, length, type Vec3 } from '../vector';
-import { perpendicularNormal, type Frame } from './frame';
+import { perpendicularNormal, unitVector, type Frame } from './frame';
 
 /**
  * Rodrigues' rotation of v about the unit axis k by the angle whose cosine and sine are given:
@@ -65,14 +65,18 @@ export function rotationMethodFrames(tangents: readonly Vec3[], initialNormal?: 
  */
 export function startNormal(tangent: Vec3, initial?: Vec3): Vec3 {
   if (initial !== undefined) {
-    const along = dot(initial, tangent);
-    const n: Vec3 = [
-      initial[0] - along * tangent[0],
-      initial[1] - along * tangent[1],
-      initial[2] - along * tangent[2],
-    ];
-    const l = length(n);
-    if (l > 1e-6 * length(initial)) return [n[0] / l, n[1] / l, n[2] / l];
+    const scale = unitVector(initial);
+    if (scale !== null) {
+      const along = dot(scale, tangent);
+      const n: Vec3 = [
+        scale[0] - along * tangent[0],
+        scale[1] - along * tangent[1],
+        scale[2] - along * tangent[2],
+      ];
+      const l = length(n);
+      // l is the sine of the angle to the tangent: below the threshold the direction is noise.
+      if (l >= PARALLEL_UNIT_VECTORS_SINE) return [n[0] / l, n[1] / l, n[2] / l];
+    }
   }
   return perpendicularNormal(tangent);
 }

@@ -8,7 +8,8 @@ import type { Curve } from '../curves/curve';
 import { requireFinite } from '../errors';
 import { FRAME_RELATIVE_SPEED_ZERO } from '../tolerance';
 import { arcLength, parameter, type ArcLength, type Parameter } from '../units';
-import { cross, dot, length, type Vec3 } from '../vector';
+import { cross, dot, isFiniteVec3, type Vec3 } from '../vector';
+import { unitVector } from './frame';
 
 /** Where a sample's tangent came from (the degenerate cases in `unitTangent`). */
 export type TangentSource = 'first-derivative' | 'second-derivative' | 'neighbour' | 'default';
@@ -31,7 +32,8 @@ export interface PathSample {
 }
 
 /**
- * The exact unit tangent P′/|P′| at u, or where the speed is below `speedZero` (a cusp, a
+ * The exact unit tangent P′/|P′| at u (by `unitVector`, safe for tiny P′), or where the largest
+ * component of P′ is below `speedZero` (a cusp, a
  * stationary point) the direction of P″, which is the tangent's limit as u → u₀ from the right
  * (P′ ≈ P″·(u − u₀)). `null` where both vanish (a constant curve). Exact to round-off.
  */
@@ -40,34 +42,51 @@ export function unitTangent(
   secondDerivative: Vec3,
   speedZero: number,
 ): { readonly tangent: Vec3; readonly source: TangentSource } | null {
-  const speed = length(firstDerivative);
-  if (speed > speedZero) {
-    return {
-      tangent: [firstDerivative[0] / speed, firstDerivative[1] / speed, firstDerivative[2] / speed],
-      source: 'first-derivative',
-    };
-  }
-  const bend = length(secondDerivative);
-  if (bend > speedZero) {
-    return {
-      tangent: [secondDerivative[0] / bend, secondDerivative[1] / bend, secondDerivative[2] / bend],
-      source: 'second-derivative',
-    };
-  }
+  const tangent = largest(firstDerivative) > speedZero ? unitVector(firstDerivative) : null;
+  if (tangent) return { tangent, source: 'first-derivative' };
+  const bend = largest(secondDerivative) > speedZero ? unitVector(secondDerivative) : null;
+  if (bend) return { tangent: bend, source: 'second-derivative' };
   return null;
 }
 
+/** The ∞-norm (largest |component|): |v| within a factor √3, and it never under- or overflows. */
+const largest = (v: Vec3): number => Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
+
 /**
  * The curvature vector K = (P′ × P″) × P′ / |P′|⁴ = d²P/ds² from exact derivatives with respect
- * to any parameter (Frenet–Serret; do Carmo §1-5). Exact to round-off; [0, 0, 0] for P′ = 0.
+ * to any parameter (Frenet–Serret; do Carmo §1-5), computed on P′/m and P″/m (m = the largest
+ * component of P′) so that tiny or huge derivatives neither under- nor overflow. Exact to
+ * round-off; [0, 0, 0] for P′ = 0 (or a result that is not finite, for |P′| near the smallest
+ * doubles).
  */
 export function curvatureVector(firstDerivative: Vec3, secondDerivative: Vec3): Vec3 {
-  const speedSquared = dot(firstDerivative, firstDerivative);
-  if (!(speedSquared > 0)) return [0, 0, 0];
-  const k = cross(cross(firstDerivative, secondDerivative), firstDerivative);
-  const inverse = 1 / (speedSquared * speedSquared);
-  return [k[0] * inverse, k[1] * inverse, k[2] * inverse];
+  const m = largest(firstDerivative);
+  if (!(m > 0 && m < Infinity)) return [0, 0, 0];
+  const a: Vec3 = [firstDerivative[0] / m, firstDerivative[1] / m, firstDerivative[2] / m];
+  const b: Vec3 = [secondDerivative[0] / m, secondDerivative[1] / m, secondDerivative[2] / m];
+  const speedSquared = dot(a, a);
+  const k = cross(cross(a, b), a);
+  const inverse = 1 / (speedSquared * speedSquared * m);
+  const result: Vec3 = [k[0] * inverse, k[1] * inverse, k[2] * inverse];
+  return isFiniteVec3(result) ? result : [0, 0, 0];
 }
+
+/**
+ * u(s) from the parametrization, clamped to [0, 1], with one guard: for some curves of length
+ * near 1e-23 the parametrization returns NaN (found by the frame properties; reported, its file is
+ * not this folder's), and then u = s/L is taken, exact for a curve of constant speed and harmless
+ * at that scale.
+ */
+export function parameterAt(path: ArcLengthParametrization, s: number): number {
+  const u = path.parameterAtArcLength(arcLength(s)) as number;
+  if (u === u) return u;
+  const L = path.length as number;
+  return L > 0 ? Math.min(1, Math.max(0, s / L)) : 0;
+}
+
+/** P(u(s)) through `parameterAt` (see its guard). */
+export const pointAt = (path: ArcLengthParametrization, s: number): Vec3 =>
+  path.curve.point(parameterAt(path, s));
 
 /** The speed below which a curve counts as stationary: `FRAME_RELATIVE_SPEED_ZERO`·L. */
 export const speedZeroOf = (path: ArcLengthParametrization): number =>
@@ -119,7 +138,7 @@ export function samplePath(
   const speedZero = speedZeroOf(path);
   const raw = Array.from({ length: steps + 1 }, (_, i) => {
     const s = i === steps ? to : from + ((to - from) * i) / steps;
-    return sampleAt(path.curve, s, path.parameterAtArcLength(arcLength(s)), speedZero);
+    return sampleAt(path.curve, s, parameterAt(path, s), speedZero);
   });
   return fillTangents(raw);
 }
@@ -128,12 +147,7 @@ export function samplePath(
 export function samplePathAt(path: ArcLengthParametrization, s: number): PathSample {
   const L = path.length as number;
   const clamped = requireFinite(s, 's') < 0 ? 0 : s > L ? L : s;
-  const raw = sampleAt(
-    path.curve,
-    clamped,
-    path.parameterAtArcLength(arcLength(clamped)),
-    speedZeroOf(path),
-  );
+  const raw = sampleAt(path.curve, clamped, parameterAt(path, clamped), speedZeroOf(path));
   return fillTangents([raw])[0] as PathSample;
 }
 

@@ -6,7 +6,7 @@
  */
 import { PARALLEL_UNIT_VECTORS_SINE } from '../tolerance';
 import { cross, dot, length, type Vec3 } from '../vector';
-import { frameFromTangentAndNormal, perpendicularNormal, type Frame } from './frame';
+import { frameFromTangentAndNormal, perpendicularNormal, unitVector, type Frame } from './frame';
 
 /** Why a frame is what it is: the panel shows this. */
 export type UpVectorStatus = 'ok' | 'tangent-parallel-to-up';
@@ -26,10 +26,10 @@ export interface UpVectorFrame {
  * 'tangent-parallel-to-up' then. Never NaN.
  */
 export function upVectorFrame(tangent: Vec3, up: Vec3, previous?: Frame): UpVectorFrame {
-  const upLength = length(up);
-  const sine = upLength > 0 ? length(cross(tangent, up)) / upLength : 0;
+  const unitUp = unitVector(up);
+  const sine = unitUp ? length(cross(tangent, unitUp)) : 0;
   if (sine >= PARALLEL_UNIT_VECTORS_SINE) {
-    const frame = frameFromTangentAndNormal(tangent, up);
+    const frame = frameFromTangentAndNormal(tangent, unitUp as Vec3);
     if (frame) return { frame, status: 'ok' };
   }
   const kept = previous ? frameFromTangentAndNormal(tangent, previous.normal) : null;
