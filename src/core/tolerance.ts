@@ -182,6 +182,13 @@ export const KERNEL_WEIGHT_SUM_FLOOR = 1e-12;
  */
 export const REFLECTION_MIN_SQUARED_LENGTH = 1e-300;
 
+/**
+ * A transported normal whose component along the new tangent exceeds this is made perpendicular
+ * again. Double reflection keeps |r·T| at round-off (≈1e-16) on every smooth sampling; only a
+ * cusp sampled from both sides (T reverses, a reflection is skipped) leaves a larger one.
+ */
+export const TRANSPORTED_NORMAL_ALONG_TANGENT = 1e-12;
+
 // ── Surfaces (core/surface) ─────────────────────────────────────────────────────────────────
 
 /**
@@ -202,16 +209,3 @@ export const PLANE_CUT_MIN_SLOPE = 1e-8;
  * direction −∇f/|∇f| is then dominated by round-off of f's derivatives, ~1e-16 × |f|/h).
  */
 export const DESCENT_GRADIENT_FLOOR = 1e-9;
-
-/**
- * Conjugate gradients (heat method) stop at ‖r‖ ≤ this × ‖b‖: 1e-10 leaves the distance field
- * exact to far below the O(h) discretization error of the method, in ~1.5× the iterations of 1e-6.
- */
-export const CONJUGATE_GRADIENT_TOLERANCE = 1e-10;
-
-/**
- * A transported normal whose component along the new tangent exceeds this is made perpendicular
- * again. Double reflection keeps |r·T| at round-off (≈1e-16) on every smooth sampling; only a
- * cusp sampled from both sides (T reverses, a reflection is skipped) leaves a larger one.
- */
-export const TRANSPORTED_NORMAL_ALONG_TANGENT = 1e-12;
