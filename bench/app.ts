@@ -15,30 +15,29 @@
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { chromium, type Page } from 'playwright';
-import { build, preview } from 'vite';
-import { CHROMIUM_FLAGS, findChromium } from '../scripts/chromium.mjs';
+import type { Page } from 'playwright';
 import { encodeScene } from '../src/sim/codec';
 import { createCurveSpec, createObject, createScene, defaultScene } from '../src/sim/default-scene';
 import type { Scene } from '../src/sim/scene';
 import { buildHash } from '../src/sim/link';
+import {
+  labStats as stats,
+  launchChromium,
+  measurePlayback,
+  OUT_DIR,
+  root,
+  serveProductionBuild,
+  waitForFirstFrame,
+  type Playback,
+} from './browser-page';
 import type { BenchmarkSuite } from './suite';
 import { median } from './timing';
 
-const root = join(import.meta.dirname, '..');
-const OUT_DIR = join(root, 'dist');
 const RESULTS = join(root, 'bench', 'results', 'app.json');
 const VIEWPORT = { width: 1280, height: 800 };
 const WARM_UP_MILLISECONDS = 1500;
 const SAMPLE_MILLISECONDS = 5000;
 const FIRST_FRAME_RUNS = 3;
-
-interface LabStats {
-  frames: number;
-  ticks: number;
-  jsMilliseconds: number;
-  firstFrameMilliseconds: number | null;
-}
 
 /** A 50-point curve winding through 3D, 1,000 beads per set, 100 objects at varied speeds. */
 export function heavyScene(): Scene {
@@ -82,56 +81,17 @@ function gzippedJavaScript(): { files: number; rawBytes: number; gzipBytes: numb
   return { files: files.length, rawBytes, gzipBytes };
 }
 
-const stats = (page: Page): Promise<LabStats & { now: number }> =>
-  page.evaluate(() => {
-    const lab = (
-      window as unknown as { __motionLab: { frames: number; stats: Omit<LabStats, 'frames'> } }
-    ).__motionLab;
-    return { frames: lab.frames, ...lab.stats, now: performance.now() };
-  });
-
-const waitForFirstFrame = (page: Page): Promise<unknown> =>
-  page.waitForFunction(
-    () =>
-      ((window as unknown as { __motionLab?: { frames: number } }).__motionLab?.frames ?? 0) > 0,
-    null,
-    { timeout: 60_000 },
-  );
-
-async function playback(page: Page): Promise<{ fps: number; jsMillisecondsPerFrame: number }> {
-  await page.waitForTimeout(WARM_UP_MILLISECONDS);
-  const a = await stats(page);
-  await page.waitForTimeout(SAMPLE_MILLISECONDS);
-  const b = await stats(page);
-  const seconds = (b.now - a.now) / 1000;
-  return {
-    fps: (b.frames - a.frames) / seconds,
-    jsMillisecondsPerFrame: (b.jsMilliseconds - a.jsMilliseconds) / Math.max(1, b.ticks - a.ticks),
-  };
-}
+const playback = (page: Page): Promise<Playback> =>
+  measurePlayback(page, WARM_UP_MILLISECONDS, SAMPLE_MILLISECONDS);
 
 export const appSuite: BenchmarkSuite = {
   name: 'App in headless Chromium (production build)',
   async run() {
-    const executablePath = findChromium();
-    if (!executablePath) {
-      console.log(
-        'Chromium not found: skipped (run `npm test` once, it installs Debian’s chromium).',
-      );
-      return;
-    }
-    await build({ root, logLevel: 'warn', build: { outDir: OUT_DIR } });
+    const browser = await launchChromium();
+    if (browser === null) return;
+    const server = await serveProductionBuild();
     const size = gzippedJavaScript();
-    const server = await preview({
-      root,
-      preview: { host: '127.0.0.1', port: 0 },
-      logLevel: 'warn',
-    });
-    const address = server.httpServer.address();
-    if (address === null || typeof address === 'string')
-      throw new Error('preview server has no port');
-    const url = `http://127.0.0.1:${address.port}/`;
-    const browser = await chromium.launch({ executablePath, args: CHROMIUM_FLAGS, headless: true });
+    const url = server.url;
     try {
       const firstFrames: number[] = [];
       let defaultPlayback = { fps: 0, jsMillisecondsPerFrame: 0 };
@@ -259,7 +219,7 @@ export const appSuite: BenchmarkSuite = {
       console.log(`Heavy scene link: ${hash.length} characters. Results: bench/results/app.json`);
     } finally {
       await browser.close();
-      await new Promise<void>((resolve) => server.httpServer.close(() => resolve()));
+      await server.close();
     }
   },
 };
