@@ -93,25 +93,44 @@ export const speedZeroOf = (path: ArcLengthParametrization): number =>
   FRAME_RELATIVE_SPEED_ZERO * path.length;
 
 /** One sample at the curve parameter u (s given by the caller); tangent null if none exists. */
-function sampleAt(
-  curve: Curve,
-  s: number,
-  u: number,
-  speedZero: number,
-): Omit<PathSample, 'tangent' | 'tangentSource'> & {
-  readonly found: ReturnType<typeof unitTangent>;
-} {
+function sampleAt(curve: Curve, s: number, u: number, speedZero: number): RawSample {
   const firstDerivative = curve.firstDerivative(u);
   const secondDerivative = curve.secondDerivative(u);
+  const found = unitTangent(firstDerivative, secondDerivative, speedZero);
   return {
     s: arcLength(s),
     u: parameter(u),
     position: curve.point(u),
     firstDerivative,
     secondDerivative,
-    found: unitTangent(firstDerivative, secondDerivative, speedZero),
+    tangent: found ? found.tangent : null,
+    tangentSource: found ? found.source : 'default',
     curvatureVector: curvatureVector(firstDerivative, secondDerivative),
   };
+}
+
+type RawSample = Omit<PathSample, 'tangent'> & {
+  tangent: Vec3 | null;
+  tangentSource: TangentSource;
+};
+
+/** Arc lengths s_i = from + i·(to − from)/steps, the last exactly `to` (checked, clamped). */
+function stepArcLengths(
+  path: ArcLengthParametrization,
+  steps: number,
+  range: { readonly from?: number; readonly to?: number },
+): number[] {
+  if (!Number.isInteger(steps) || steps < 1) {
+    throw new RangeError(`steps must be an integer ≥ 1, got ${steps}`);
+  }
+  const L = path.length as number;
+  const clamp = (x: number): number => (x < 0 ? 0 : x > L ? L : x);
+  const from = clamp(requireFinite(range.from ?? 0, 'from'));
+  const to = clamp(requireFinite(range.to ?? L, 'to'));
+  const out = new Array<number>(steps + 1);
+  for (let i = 0; i < steps; i++) out[i] = from + ((to - from) * i) / steps;
+  out[steps] = to;
+  return out;
 }
 
 /**
@@ -128,19 +147,20 @@ export function samplePath(
   steps: number,
   range: { readonly from?: number; readonly to?: number } = {},
 ): PathSample[] {
-  if (!Number.isInteger(steps) || steps < 1) {
-    throw new RangeError(`steps must be an integer ≥ 1, got ${steps}`);
-  }
-  const L = path.length as number;
-  const clamp = (x: number): number => (x < 0 ? 0 : x > L ? L : x);
-  const from = clamp(requireFinite(range.from ?? 0, 'from'));
-  const to = clamp(requireFinite(range.to ?? L, 'to'));
   const speedZero = speedZeroOf(path);
-  const raw = Array.from({ length: steps + 1 }, (_, i) => {
-    const s = i === steps ? to : from + ((to - from) * i) / steps;
-    return sampleAt(path.curve, s, parameterAt(path, s), speedZero);
-  });
-  return fillTangents(raw);
+  const raw = stepArcLengths(path, steps, range).map((s) =>
+    sampleAt(path.curve, s, parameterAt(path, s), speedZero),
+  );
+  const tangents = fillTangents(raw.map((r) => r.tangent));
+  const anyFound = raw.some((r) => r.tangent !== null);
+  for (let i = 0; i < raw.length; i++) {
+    const r = raw[i] as RawSample;
+    if (r.tangent === null) {
+      r.tangent = tangents[i] as Vec3;
+      r.tangentSource = anyFound ? 'neighbour' : 'default';
+    }
+  }
+  return raw as PathSample[];
 }
 
 /** The sample at one arc length s (clamped to [0, L]), with the same fallbacks as `samplePath`. */
@@ -148,25 +168,63 @@ export function samplePathAt(path: ArcLengthParametrization, s: number): PathSam
   const L = path.length as number;
   const clamped = requireFinite(s, 's') < 0 ? 0 : s > L ? L : s;
   const raw = sampleAt(path.curve, clamped, parameterAt(path, clamped), speedZeroOf(path));
-  return fillTangents([raw])[0] as PathSample;
+  if (raw.tangent === null) raw.tangent = [1, 0, 0];
+  return raw as PathSample;
 }
 
-function fillTangents(raw: readonly ReturnType<typeof sampleAt>[]): PathSample[] {
-  const nearest = (i: number): Vec3 | null => {
-    for (let d = 1; d < raw.length; d++) {
-      const before = raw[i - d]?.found;
-      if (before) return before.tangent;
-      const after = raw[i + d]?.found;
-      if (after) return after.tangent;
+/** Positions and unit tangents only, what a transported frame needs (no P″ unless P′ = 0). */
+export interface PositionsAndTangents {
+  readonly s: readonly number[];
+  readonly positions: readonly Vec3[];
+  readonly tangents: readonly Vec3[];
+}
+
+/**
+ * P(u(s_i)) and the exact unit tangents at the steps of `samplePath` (same fallbacks), at about
+ * half its cost: P″ is evaluated only where P′ vanishes. The input of `doubleReflectionFrames`
+ * and `rotationMethodFrames` in a hot loop.
+ */
+export function samplePositionsAndTangents(
+  path: ArcLengthParametrization,
+  steps: number,
+  range: { readonly from?: number; readonly to?: number } = {},
+): PositionsAndTangents {
+  const curve = path.curve;
+  const speedZero = speedZeroOf(path);
+  const s = stepArcLengths(path, steps, range);
+  const positions = new Array<Vec3>(s.length);
+  const found = new Array<Vec3 | null>(s.length);
+  let missing = false;
+  for (let i = 0; i < s.length; i++) {
+    const u = parameterAt(path, s[i] as number);
+    positions[i] = curve.point(u);
+    const d = curve.firstDerivative(u);
+    const m = Math.max(Math.abs(d[0]), Math.abs(d[1]), Math.abs(d[2]));
+    if (m > speedZero && m < Infinity) {
+      const x = d[0] / m;
+      const y = d[1] / m;
+      const z = d[2] / m;
+      const l = Math.sqrt(x * x + y * y + z * z);
+      found[i] = [x / l, y / l, z / l];
+    } else {
+      const t = unitTangent(d, curve.secondDerivative(u), speedZero);
+      found[i] = t ? t.tangent : null;
+      missing ||= t === null;
     }
-    return null;
-  };
-  return raw.map((sample, i) => {
-    const { found, ...rest } = sample;
-    if (found) return { ...rest, tangent: found.tangent, tangentSource: found.source };
-    const neighbour = nearest(i);
-    return neighbour
-      ? { ...rest, tangent: neighbour, tangentSource: 'neighbour' as const }
-      : { ...rest, tangent: [1, 0, 0] as Vec3, tangentSource: 'default' as const };
+  }
+  return { s, positions, tangents: missing ? fillTangents(found) : (found as Vec3[]) };
+}
+
+/** Missing tangents from the nearest sample that has one; the x axis if none has. */
+function fillTangents(found: readonly (Vec3 | null)[]): Vec3[] {
+  return found.map((tangent, i) => {
+    if (tangent) return tangent;
+    for (let d = 1; d < found.length; d++) {
+      const before = found[i - d];
+      if (before) return before;
+      const after = found[i + d];
+      if (after) return after;
+    }
+    return [1, 0, 0];
   });
 }
