@@ -1,0 +1,616 @@
+/**
+ * The motion script compiled to the scene model: the scene stays the one source of truth, the
+ * script is a way to write it. `compileScript(source, scene)` returns a new Scene value in which
+ * every actor's object has the curve, speed function, orientation keys and trail its statements
+ * say (objects no actor names are untouched), plus the statements with their source ranges and
+ * time spans for the timeline. On any error the result is `ok: false` with every error's line
+ * and column — the caller keeps the last scene that compiled.
+ *
+ * How statements map onto the model (frames F = `scene N frames`, else the larger of the scene's
+ * frames and the script's end):
+ *
+ * - `follow curve C from a to b [ease E]` sets the object's curve and its distance–time function.
+ *   Spanning the whole timeline (a = 0, b = F) it is the exact spec (constant, sine, CSS
+ *   cubic-bezier, parabolic or sine-cruise with `accelerate until …`). A sub-span cannot be said
+ *   by the model's speed specs (they cover the whole timeline), so it compiles to speed keys:
+ *   held at the start before a, the ease sampled at its breakpoints (and at 32 intervals where it
+ *   is not piecewise polynomial) with exact velocities, held at the end after b. Piecewise
+ *   quadratic and linear eases are reproduced exactly by the cubic Hermite keys; the others to
+ *   the deviation the statement's note reports (≈ 2e-6 of the path for the sine ease).
+ * - `accelerate until u, cruise, decelerate from d [smoothly]` makes the follow's ease the
+ *   lecture's parabolic one (sine-cruise with `smoothly`), t₁ = (u − a)/(b − a), t₂ = (d − a)/(b − a).
+ * - `turn to (x, y, z) [timing] [method] [every n]` — Euler angles in degrees (XYZ order, three.js's
+ *   meaning) — adds an orientation key at its end (and one holding the previous orientation at
+ *   its start, when it has a duration); an animated turn (angles using t, frame or s) is sampled
+ *   every n frames (default 5). `face (x, y, z)` sets the orientation at an instant. The method
+ *   (slerp by default) is the object's; two different methods on one object are an error.
+ * - `look along path` is the model's tangent mode; with orientation keys on the same object it is
+ *   an error (one mode per object).
+ * - `trail on|off` sets the object's trail.
+ * - Not supported yet by the scene model, reported as 'unsupported' and skipped: `look at`,
+ *   `morph`, `orient by`, camera actors and shape actors.
+ */
+import { fromEuler } from '../../core/rotation/euler';
+import { constantSpeed } from '../../core/speed/constant-speed';
+import { cssCubicBezier } from '../../core/speed/css-cubic-bezier';
+import type { DistanceTime } from '../../core/speed/distance-time';
+import { easeParabolic } from '../../core/speed/ease-parabolic';
+import { easeSine } from '../../core/speed/ease-sine';
+import { easeSineCruise } from '../../core/speed/ease-sine-cruise';
+import { createDistanceTime } from '../../core/speed/speed-function';
+import { toRadians, degrees } from '../../core/units';
+import type {
+  CurveSpec,
+  MovingObject,
+  OrientationKey,
+  OrientationMethod,
+  Quaternion,
+  Scene,
+  SpeedKey,
+  SpeedSpec,
+} from '../scene';
+import { validateScene } from '../schema';
+import {
+  analyzeScript,
+  format,
+  STEP_BUDGET,
+  type ActorBinding,
+  type EaseSpec,
+  type Effect,
+  type ScriptAnalysis,
+  type ScriptStatement,
+  type StatementRun,
+} from './analyze';
+import { evaluate, ScriptError, type Budget, type Dual } from './expression';
+import { diagnostic, type ScriptDiagnostic } from './source-position';
+
+/** Samples per interval of an ease that is not piecewise polynomial, when sampled to keys. */
+export const EASE_SAMPLES = 32;
+/**
+ * Width (fraction of the timeline) of the ramp that stands for a velocity jump where a follow on
+ * a sub-span starts or ends in motion (constant speed, most CSS curves): speed keys carry one
+ * velocity each, so the hold key sits this much before the start (after the end). 1e-9 of a
+ * timeline is far below a frame (1e-9 · 120 frames) and the Hermite piece across it dips by at
+ * most 4/27 · v · 1e-9 of the path.
+ */
+export const JUMP_WIDTH = 1e-9;
+
+/** Default sampling step (frames) of an animated turn. */
+export const TURN_STEP = 5;
+
+export interface CompiledStatement extends ScriptStatement {
+  /** The scene object it writes (null for unsupported actors and failed statements). */
+  readonly objectId: string | null;
+  /** How it was compiled, when worth saying (sampled to keys, with the deviation). */
+  readonly note: string | null;
+}
+
+export type CompileResult =
+  | {
+      readonly ok: true;
+      readonly scene: Scene;
+      readonly statements: readonly CompiledStatement[];
+      /** 'unsupported' and 'warning' entries; no errors. */
+      readonly diagnostics: readonly ScriptDiagnostic[];
+      readonly analysis: ScriptAnalysis;
+    }
+  | {
+      readonly ok: false;
+      readonly diagnostics: readonly ScriptDiagnostic[];
+      readonly statements: readonly CompiledStatement[];
+      readonly analysis: ScriptAnalysis;
+    };
+
+interface Run {
+  readonly statement: ScriptStatement;
+  readonly run: StatementRun;
+}
+
+const METHODS: readonly OrientationMethod[] = ['lerp', 'nlerp', 'slerp', 'squad', 'bezier'];
+
+/** Compile a script against a scene; never throws for any string. */
+export function compileScript(source: string, scene: Scene): CompileResult {
+  const analysis = analyzeScript(source);
+  const diagnostics: ScriptDiagnostic[] = [...analysis.diagnostics];
+  const notes = new Map<number, string>();
+  const objectOf = new Map<string, MovingObject>();
+  const fail = (): CompileResult => ({
+    ok: false,
+    diagnostics: [...diagnostics].sort((a, b) => a.from - b.from),
+    statements: withObjects(analysis.statements, analysis.actors, objectOf, notes),
+    analysis,
+  });
+  if (!analysis.ok) return fail();
+  const text = source;
+  const error = (from: number, to: number, message: string) =>
+    diagnostics.push(diagnostic(text, 'error', from, to, message));
+  const unsupported = (from: number, to: number, message: string) =>
+    diagnostics.push(diagnostic(text, 'unsupported', from, to, message));
+
+  const frames =
+    analysis.settings.frames ?? Math.max(scene.timeline.frames, Math.ceil(analysis.duration));
+  if (analysis.settings.frames !== null && analysis.duration > frames) {
+    error(
+      analysis.settings.from,
+      analysis.settings.to,
+      `the script runs to frame ${format(analysis.duration)}, after the scene's ${frames} frames`,
+    );
+  }
+
+  for (const actor of analysis.actors) {
+    if (actor.kind === 'camera') {
+      unsupported(
+        actor.from,
+        actor.to,
+        `camera actors are not supported yet (the scene has no cameras to bind): ${actor.name}'s statements are skipped`,
+      );
+      continue;
+    }
+    if (actor.kind === 'shape') {
+      unsupported(
+        actor.from,
+        actor.to,
+        `shape actors are not supported yet (the scene has no key shapes): ${actor.name}'s statements are skipped`,
+      );
+      continue;
+    }
+    const object =
+      scene.objects.find((o) => o.name === actor.target) ??
+      scene.objects.find((o) => o.id === actor.target);
+    if (!object) {
+      error(actor.from, actor.to, `no object named or with id "${actor.target}" in the scene`);
+      continue;
+    }
+    if ([...objectOf.values()].includes(object)) {
+      error(actor.from, actor.to, `object "${actor.target}" already has an actor`);
+      continue;
+    }
+    objectOf.set(actor.name, object);
+  }
+
+  const runsOf = new Map<string, Run[]>();
+  for (const statement of analysis.statements) {
+    const actor =
+      statement.actor === null
+        ? undefined
+        : analysis.actors.find((a) => a.name === statement.actor);
+    if (!actor || actor.kind !== 'object') continue;
+    if (statement.kind === 'look-at') {
+      unsupported(
+        statement.from,
+        statement.to,
+        'look at is not supported yet (needs a centre of interest in the scene model)',
+      );
+      continue;
+    }
+    if (statement.kind === 'morph') {
+      unsupported(
+        statement.from,
+        statement.to,
+        'morph is not supported yet (needs key shapes in the scene model)',
+      );
+      continue;
+    }
+    if (statement.kind === 'orient') {
+      unsupported(
+        statement.from,
+        statement.to,
+        'orient by is not supported yet (needs a frame mode in the scene model)',
+      );
+      continue;
+    }
+    const list = runsOf.get(actor.name) ?? [];
+    for (const run of statement.runs) list.push({ statement, run });
+    runsOf.set(actor.name, list);
+  }
+
+  const budget: Budget = { steps: 0, limit: STEP_BUDGET };
+  const replaced = new Map<string, MovingObject>();
+  for (const [name, object] of objectOf) {
+    try {
+      replaced.set(
+        object.id,
+        compileActor(object, runsOf.get(name) ?? [], scene, frames, budget, notes),
+      );
+    } catch (e) {
+      if (!(e instanceof ScriptError)) throw e;
+      error(e.from, e.to, e.message);
+    }
+  }
+  if (diagnostics.some((d) => d.severity === 'error')) return fail();
+
+  const compiled: Scene = {
+    ...scene,
+    timeline: {
+      ...scene.timeline,
+      frames,
+      fps: analysis.settings.fps ?? scene.timeline.fps,
+      frame: Math.min(scene.timeline.frame, frames),
+    },
+    objects: scene.objects.map((o) => replaced.get(o.id) ?? o),
+  };
+  const valid = validateScene(compiled);
+  if (!valid.ok) {
+    error(0, 0, `the compiled scene is not valid: ${valid.issues[0].message}`);
+    return fail();
+  }
+  return {
+    ok: true,
+    scene: compiled,
+    statements: withObjects(analysis.statements, analysis.actors, objectOf, notes),
+    diagnostics: diagnostics.sort((a, b) => a.from - b.from),
+    analysis,
+  };
+}
+
+function withObjects(
+  statements: readonly ScriptStatement[],
+  actors: readonly ActorBinding[],
+  objectOf: ReadonlyMap<string, MovingObject>,
+  notes: ReadonlyMap<number, string>,
+): CompiledStatement[] {
+  void actors;
+  return statements.map((s) => ({
+    ...s,
+    objectId: s.actor === null ? null : (objectOf.get(s.actor)?.id ?? null),
+    note: notes.get(s.index) ?? null,
+  }));
+}
+
+function resolveCurve(scene: Scene, reference: number | string): CurveSpec | null {
+  if (typeof reference === 'number') {
+    return (
+      scene.curves.find((c) => c.id === `curve-${reference}`) ?? scene.curves[reference - 1] ?? null
+    );
+  }
+  return (
+    scene.curves.find((c) => c.name === reference) ??
+    scene.curves.find((c) => c.id === reference) ??
+    null
+  );
+}
+
+type FollowRun = Run & {
+  readonly run: StatementRun & { readonly effect: Extract<Effect, { kind: 'follow' }> };
+};
+
+function compileActor(
+  object: MovingObject,
+  runs: readonly Run[],
+  scene: Scene,
+  frames: number,
+  budget: Budget,
+  notes: Map<number, string>,
+): MovingObject {
+  const at = (r: Run) => r.statement;
+  const follows = runs.filter((r): r is FollowRun => r.run.effect.kind === 'follow');
+  if (follows.length > 1) {
+    const second = at(follows[1]!);
+    throw new ScriptError(
+      `an object follows one curve over one span in this scene model; the first follow is on line ${at(follows[0]!).line}`,
+      second.from,
+      second.to,
+    );
+  }
+  const phases = runs.filter((r) => r.run.effect.kind === 'phases');
+  if (phases.length > 1) {
+    throw new ScriptError(
+      `one accelerate … decelerate per follow; the first is on line ${at(phases[0]!).line}`,
+      at(phases[1]!).from,
+      at(phases[1]!).to,
+    );
+  }
+  let result: MovingObject = object;
+  let speed: DistanceTime | null = null;
+  if (follows.length === 1) {
+    const follow = follows[0]!;
+    const curve = resolveCurve(scene, follow.run.effect.curve);
+    if (!curve) {
+      throw new ScriptError(
+        `no curve ${JSON.stringify(follow.run.effect.curve)} in the scene`,
+        at(follow).from,
+        at(follow).to,
+      );
+    }
+    const { start, end } = follow.run;
+    if (end > frames) {
+      throw new ScriptError(
+        `ends at frame ${format(end)}, after the timeline's ${frames} frames`,
+        at(follow).from,
+        at(follow).to,
+      );
+    }
+    const phase = phases[0];
+    const ease = easeOf(follow, phase ?? null, budget);
+    const whole = start === 0 && end === frames;
+    let spec: SpeedSpec;
+    if (whole && ease.exact) {
+      spec = ease.exact;
+    } else {
+      const keys = sampledKeys(
+        ease.function,
+        ease.breakpoints,
+        ease.polynomial,
+        start,
+        end,
+        frames,
+      );
+      spec = { kind: 'keys', keys, monotone: false };
+      const built = createDistanceTime(spec);
+      let deviation = 0;
+      for (let i = 0; i <= 256; i++) {
+        const local = i / 256;
+        const t = (start + local * (end - start)) / frames;
+        deviation = Math.max(
+          deviation,
+          Math.abs(built.position(t) - ease.function.position(local)),
+        );
+      }
+      notes.set(
+        at(follow).index,
+        `sampled as ${keys.length} speed keys (the model's speed functions span the whole timeline); largest deviation ${deviation.toExponential(1)} of the path`,
+      );
+    }
+    speed = createDistanceTime(spec);
+    result = { ...result, curveId: curve.id, speed: spec };
+  } else if (phases.length === 1) {
+    throw new ScriptError(
+      'accelerate … decelerate needs a follow on the same actor',
+      at(phases[0]!).from,
+      at(phases[0]!).to,
+    );
+  }
+
+  // Orientation.
+  const turns = runs
+    .filter((r) => r.run.effect.kind === 'turn' || r.run.effect.kind === 'face')
+    .map((r, order) => ({ r, order }))
+    .sort((a, b) => a.r.run.start - b.r.run.start || a.order - b.order)
+    .map((x) => x.r);
+  const along = runs.find((r) => r.run.effect.kind === 'look-along-path');
+  if (along && turns.length > 0) {
+    throw new ScriptError(
+      `look along path and orientation keys (line ${at(turns[0]!).line}) cannot both hold: the scene model has one orientation mode per object`,
+      at(along).from,
+      at(along).to,
+    );
+  }
+  if (along) result = { ...result, orientation: { ...result.orientation, mode: 'tangent' } };
+  if (turns.length > 0) {
+    let method: OrientationMethod | null = null;
+    let methodLine = 0;
+    const keyAt = new Map<number, Quaternion>();
+    let current: Quaternion = [1, 0, 0, 0];
+    for (const turn of turns) {
+      const effect = turn.run.effect as Extract<Effect, { kind: 'turn' | 'face' }>;
+      if (effect.method) {
+        const m = effect.method as OrientationMethod;
+        if (!METHODS.includes(m))
+          throw new ScriptError(`unknown method ${m}`, at(turn).from, at(turn).to);
+        if (method !== null && m !== method) {
+          throw new ScriptError(
+            `one interpolation method per object in this scene model: ${method} on line ${methodLine}, ${m} here`,
+            at(turn).from,
+            at(turn).to,
+          );
+        }
+        method = m;
+        methodLine = at(turn).line;
+      }
+      const { start, end } = turn.run;
+      const quaternionAt = (frame: number): Quaternion => {
+        const scope = new Map<string, Dual>(effect.scope);
+        const local = end > start ? (frame - start) / (end - start) : 0;
+        scope.set('t', { value: local, slope: 0 });
+        scope.set('frame', { value: frame, slope: 0 });
+        if (speed) scope.set('s', { value: speed.position(frame / frames), slope: 0 });
+        const [x, y, z] = effect.angles.map(
+          (a) => evaluate(a, scope, budget, 'an angle').value,
+        ) as [number, number, number];
+        return fromEuler({
+          x: toRadians(degrees(x)),
+          y: toRadians(degrees(y)),
+          z: toRadians(degrees(z)),
+          order: 'XYZ',
+        });
+      };
+      if (effect.animated) {
+        const step = effect.step ?? TURN_STEP;
+        const count = end > start ? Math.ceil((end - start) / step) : 0;
+        if (count > 1000)
+          throw new ScriptError(
+            `samples ${count} orientation keys; at most 1000`,
+            at(turn).from,
+            at(turn).to,
+          );
+        for (let k = 0; k <= count; k++) {
+          const frame = Math.min(start + k * step, end);
+          keyAt.set(frame, quaternionAt(frame));
+        }
+        current = quaternionAt(end);
+      } else {
+        const q = quaternionAt(end);
+        if (end > start && !keyAt.has(start)) keyAt.set(start, current);
+        keyAt.set(end, q);
+        current = q;
+      }
+    }
+    const keys: OrientationKey[] = [...keyAt.entries()]
+      .sort((a, b) => a[0] - b[0])
+      .map(([frame, q]) => ({ frame, q }));
+    result = {
+      ...result,
+      orientation: { ...result.orientation, mode: 'keys', method: method ?? 'slerp', keys },
+    };
+  }
+
+  const trails = runs.filter((r) => r.run.effect.kind === 'trail');
+  const lastTrail = trails[trails.length - 1];
+  if (lastTrail)
+    result = { ...result, trail: (lastTrail.run.effect as Extract<Effect, { kind: 'trail' }>).on };
+  return result;
+}
+
+interface CompiledEase {
+  /** The ease on the follow's local time λ ∈ [0, 1]. */
+  readonly function: DistanceTime;
+  /** The exact spec when the follow spans the whole timeline (null: only as keys). */
+  readonly exact: SpeedSpec | null;
+  /** Local times where the ease changes formula, including 0 and 1. */
+  readonly breakpoints: readonly number[];
+  /** Piecewise polynomial of degree ≤ 3 between breakpoints (Hermite keys there are exact). */
+  readonly polynomial: boolean;
+}
+
+function easeOf(follow: FollowRun, phase: Run | null, budget: Budget): CompiledEase {
+  const { start, end } = follow.run;
+  const where = follow.statement;
+  if (phase) {
+    const effect = phase.run.effect as Extract<Effect, { kind: 'phases' }>;
+    const t1 = (effect.until - start) / (end - start);
+    const t2 = (effect.decelerateFrom - start) / (end - start);
+    if (!(t1 >= 0 && t1 <= t2 && t2 <= 1)) {
+      throw new ScriptError(
+        `accelerate until ${format(effect.until)} and decelerate from ${format(effect.decelerateFrom)} must lie in the follow's span ${format(start)} … ${format(end)} (line ${where.line})`,
+        phase.statement.from,
+        phase.statement.to,
+      );
+    }
+    if (follow.run.effect.ease) {
+      throw new ScriptError(
+        'a follow with accelerate … decelerate takes no ease of its own',
+        where.from,
+        where.to,
+      );
+    }
+    if (effect.smooth) {
+      return {
+        function: easeSineCruise(t1, t2),
+        exact: { kind: 'sine-cruise', t1, t2 },
+        breakpoints: [0, t1, t2, 1],
+        polynomial: false,
+      };
+    }
+    return {
+      function: easeParabolic(t1, t2),
+      exact: { kind: 'parabolic', t1, t2 },
+      breakpoints: [0, t1, t2, 1],
+      polynomial: true,
+    };
+  }
+  const ease: EaseSpec = follow.run.effect.ease ?? { kind: 'linear' };
+  switch (ease.kind) {
+    case 'linear':
+      return {
+        function: constantSpeed,
+        exact: { kind: 'constant' },
+        breakpoints: [0, 1],
+        polynomial: true,
+      };
+    case 'sine':
+      return {
+        function: easeSine,
+        exact: { kind: 'sine' },
+        breakpoints: [0, 1],
+        polynomial: false,
+      };
+    case 'css': {
+      const [x1, y1, x2, y2] = ease.points;
+      try {
+        return {
+          function: cssCubicBezier(x1, y1, x2, y2),
+          exact: { kind: 'css', x1, y1, x2, y2 },
+          breakpoints: [0, 1],
+          polynomial: false,
+        };
+      } catch (e) {
+        throw new ScriptError(`css(…): ${(e as Error).message}`, where.from, where.to);
+      }
+    }
+    case 'formula': {
+      const at = (t: number): Dual => {
+        const scope = new Map<string, Dual>(ease.scope);
+        scope.set('t', { value: t, slope: 1 });
+        scope.set('frame', { value: start + t * (end - start), slope: end - start });
+        return evaluate(ease.expression, scope, budget, 'the ease');
+      };
+      const f: DistanceTime = {
+        kind: 'formula',
+        position: (t) => at(t < 0 ? 0 : t > 1 ? 1 : t).value,
+        velocity: (t) => at(t < 0 ? 0 : t > 1 ? 1 : t).slope,
+        acceleration: () => 0,
+        breakpoints: [0, 1],
+      };
+      return { function: f, exact: null, breakpoints: [0, 1], polynomial: false };
+    }
+  }
+}
+
+/**
+ * A distance fraction for a speed key: the model's s lies in [0, 1]; round-off beyond it (an ease
+ * evaluating to 1 + 2e-16) is clamped, an ease that really leaves it (a formula overshooting) is
+ * an error, since the scene cannot hold it.
+ */
+function fraction(s: number, local: number): number {
+  if (s < -FRACTION_SLACK || s > 1 + FRACTION_SLACK) {
+    throw new ScriptError(
+      `the ease reaches s = ${format(s)} at t = ${format(local)}; the scene's distance fractions lie in 0 … 1`,
+      0,
+      0,
+    );
+  }
+  return s < 0 ? 0 : s > 1 ? 1 : s;
+}
+
+/** Round-off allowed on a distance fraction before it counts as leaving [0, 1]. */
+const FRACTION_SLACK = 1e-12;
+
+/**
+ * Speed keys of an ease on the local span [start, end] of a timeline of `frames` frames: s held
+ * at the ease's start value before, at its end value after; inside, the ease's value and exact
+ * velocity (ds/dt of the whole timeline = ease′(λ) · frames/(end − start)) at its breakpoints and,
+ * unless piecewise polynomial, at EASE_SAMPLES equal steps of each piece.
+ */
+function sampledKeys(
+  ease: DistanceTime,
+  breakpoints: readonly number[],
+  polynomial: boolean,
+  start: number,
+  end: number,
+  frames: number,
+): SpeedKey[] {
+  const locals: number[] = [];
+  for (let i = 0; i + 1 < breakpoints.length; i++) {
+    const a = breakpoints[i]!;
+    const b = breakpoints[i + 1]!;
+    if (!(b > a)) continue;
+    const pieces = polynomial ? 1 : EASE_SAMPLES;
+    for (let k = 0; k < pieces; k++) locals.push(a + ((b - a) * k) / pieces);
+  }
+  locals.push(1);
+  const scale = frames / (end - start);
+  const keys: SpeedKey[] = [];
+  const first = fraction(ease.position(0), 0);
+  const last = fraction(ease.position(1), 1);
+  const startVelocity = ease.velocity(0) * scale;
+  const endVelocity = ease.velocity(1) * scale;
+  const t0 = start / frames;
+  const t1 = end / frames;
+  if (start > 0) keys.push({ t: 0, s: first, v: 0 });
+  // The model has one velocity per key: a start in motion gets its hold key JUMP_WIDTH earlier.
+  if (start > 0 && startVelocity !== 0 && t0 - JUMP_WIDTH > 0)
+    keys.push({ t: t0 - JUMP_WIDTH, s: first, v: 0 });
+  let previous = -Infinity;
+  for (const local of locals) {
+    const t = (start + local * (end - start)) / frames;
+    if (!(t > previous)) continue;
+    // One-sided velocities at a kink: the piece after it (the ease's convention); 0 at the ends,
+    // where the hold begins, only if the ease itself stops there.
+    keys.push({ t, s: fraction(ease.position(local), local), v: ease.velocity(local) * scale });
+    previous = t;
+  }
+  if (end < frames && endVelocity !== 0 && t1 + JUMP_WIDTH < 1)
+    keys.push({ t: t1 + JUMP_WIDTH, s: last, v: 0 });
+  if (end < frames) keys.push({ t: 1, s: last, v: 0 });
+  return keys;
+}
