@@ -25,8 +25,15 @@ import { requireFinite } from '../errors';
 import { fitKnots } from '../fitting/bspline-fit';
 import { CHOLESKY_PIVOT_RELATIVE } from '../tolerance';
 import type { Vec3 } from '../vector';
-import type { Smoothing } from './linear-smoothing';
-import { requireCount, requireFiniteSamples } from './samples';
+import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
+import {
+  channelsOf,
+  pointsOf,
+  requireCount,
+  requireFiniteChannels,
+  requireFiniteSamples,
+  type Channels,
+} from './samples';
 
 export interface BSplineApproximationOptions {
   /** Number n of control points. */
@@ -36,7 +43,7 @@ export interface BSplineApproximationOptions {
   /** Clamped knots (default true, as core/fitting). */
   readonly clamped?: boolean;
   /** Sample times (default: the indices 0 … N − 1). */
-  readonly times?: readonly number[];
+  readonly times?: ArrayLike<number>;
 }
 
 export type BSplineApproximation =
@@ -80,27 +87,52 @@ export function basisValuesInto(
   }
 }
 
+export type BSplineApproximationChannels =
+  | (ChannelSmoothing & {
+      readonly ok: true;
+      readonly controlPoints: readonly Vec3[];
+      readonly curve: BSplineCurve;
+      readonly timeRange: readonly [number, number];
+    })
+  | {
+      readonly ok: false;
+      readonly reason: 'too-few-samples' | 'singular';
+      readonly message: string;
+    };
+
 export function bsplineApproximation(
   points: readonly Vec3[],
   options: BSplineApproximationOptions,
 ): BSplineApproximation {
   requireFiniteSamples(points);
+  const result = bsplineApproximationChannels(channelsOf(points), options);
+  if (!result.ok) return result;
+  const { channels, ...rest } = result;
+  return { ...rest, points: pointsOf(channels) };
+}
+
+/** The channel form (the same fit; the samples as three coordinate arrays). */
+export function bsplineApproximationChannels(
+  channels: Channels,
+  options: BSplineApproximationOptions,
+): BSplineApproximationChannels {
+  requireFiniteChannels(channels);
   const n = requireCount(options.controlPoints, 'controlPoints', 2);
   const order = requireCount(options.order ?? 4, 'order', 2);
   if (order > n) throw new RangeError(`order must be ≤ controlPoints, got ${order} > ${n}`);
   const clamped = options.clamped ?? true;
-  const m = points.length;
+  const m = channels.x.length;
   const times = options.times ?? Array.from({ length: m }, (_, i) => i);
   if (times.length !== m) {
     throw new RangeError(`times (${times.length}) and points (${m}) differ in length`);
   }
   let start = Infinity;
   let end = -Infinity;
-  times.forEach((t, i) => {
-    requireFinite(t, `times[${i}]`);
+  for (let i = 0; i < m; i++) {
+    const t = requireFinite(times[i]!, `times[${i}]`);
     start = Math.min(start, t);
     end = Math.max(end, t);
-  });
+  }
   if (m < n || !(end > start)) {
     return {
       ok: false,
@@ -120,6 +152,7 @@ export function bsplineApproximation(
   const right = new Float64Array(order);
   const spans = new Int32Array(m);
   const basis = new Float64Array(m * order);
+  const { x: cx, y: cy, z: cz } = channels;
   for (let j = 0; j < m; j++) {
     const u = toParameter(times[j]!);
     const span = findSpan(knots, order, u);
@@ -127,15 +160,14 @@ export function bsplineApproximation(
     spans[j] = span;
     basis.set(values, j * order);
     const first = span - order + 1;
-    const p = points[j]!;
     for (let a = 0; a < order; a++) {
       const va = values[a]!;
       if (va === 0) continue;
       const row = first + a;
       for (let b = a; b < order; b++) band[row * order + (b - a)]! += va * values[b]!;
-      rhs[row * 3]! += va * p[0];
-      rhs[row * 3 + 1]! += va * p[1];
-      rhs[row * 3 + 2]! += va * p[2];
+      rhs[row * 3]! += va * cx[j]!;
+      rhs[row * 3 + 1]! += va * cy[j]!;
+      rhs[row * 3 + 2]! += va * cz[j]!;
     }
   }
   const solved = bandCholeskySolve(band, rhs, n, order);
@@ -151,25 +183,29 @@ export function bsplineApproximation(
     { length: n },
     (_, i) => [rhs[i * 3]!, rhs[i * 3 + 1]!, rhs[i * 3 + 2]!] as const,
   );
-  const smoothed = new Array<Vec3>(m);
+  const x = new Float64Array(m);
+  const y = new Float64Array(m);
+  const z = new Float64Array(m);
   for (let j = 0; j < m; j++) {
     const first = spans[j]! - order + 1;
-    let x = 0;
-    let y = 0;
-    let z = 0;
+    let sx = 0;
+    let sy = 0;
+    let sz = 0;
     for (let a = 0; a < order; a++) {
       const w = basis[j * order + a]!;
-      const c = controlPoints[first + a]!;
-      x += w * c[0];
-      y += w * c[1];
-      z += w * c[2];
+      const row = (first + a) * 3;
+      sx += w * rhs[row]!;
+      sy += w * rhs[row + 1]!;
+      sz += w * rhs[row + 2]!;
     }
-    smoothed[j] = [x, y, z];
+    x[j] = sx;
+    y[j] = sy;
+    z[j] = sz;
   }
   return {
     ok: true,
     method: `B-spline approximation (${n} control points, order ${order})`,
-    points: smoothed,
+    channels: { x, y, z },
     weights: null,
     ends: clamped ? 'clamped' : 'uniform',
     fallback: null,

@@ -9,8 +9,13 @@
 import type { Vec3 } from '../vector';
 import type { EndMode } from './fir';
 import { kernelName, kernelWeights, type KernelSpec } from './kernels';
-import { filterPoints, type Smoothing } from './linear-smoothing';
-import { requireFiniteSamples } from './samples';
+import {
+  filterChannels,
+  viaChannels,
+  type ChannelSmoothing,
+  type Smoothing,
+} from './linear-smoothing';
+import { requireFiniteChannels, requireFiniteSamples, type Channels } from './samples';
 
 export type ConvolutionEnds = 'lecture' | EndMode;
 
@@ -19,15 +24,23 @@ export interface ConvolutionOptions {
   readonly ends?: ConvolutionEnds;
 }
 
-export function convolve(points: readonly Vec3[], options: ConvolutionOptions): Smoothing {
-  requireFiniteSamples(points);
+export function convolveChannels(
+  channels: Channels,
+  options: ConvolutionOptions,
+): ChannelSmoothing {
+  requireFiniteChannels(channels);
   const ends = options.ends ?? 'shrink';
   const weights = kernelWeights(options.kernel);
   return {
     method: kernelName(options.kernel),
-    points: filterPoints(points, weights, ends === 'lecture' ? 'fixed' : ends),
+    channels: filterChannels(channels, weights, ends === 'lecture' ? 'fixed' : ends),
     weights,
     ends,
     fallback: null,
   };
+}
+
+export function convolve(points: readonly Vec3[], options: ConvolutionOptions): Smoothing {
+  requireFiniteSamples(points);
+  return viaChannels(points, options, convolveChannels);
 }

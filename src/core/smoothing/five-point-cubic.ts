@@ -31,9 +31,19 @@
  * end rules apply. O(N).
  */
 import type { Vec3 } from '../vector';
-import type { EndMode } from './fir';
-import { filterPoints, type Smoothing } from './linear-smoothing';
-import { requireFiniteSamples } from './samples';
+import { filterChannel, type EndMode } from './fir';
+import {
+  filterChannels,
+  viaChannels,
+  type ChannelSmoothing,
+  type Smoothing,
+} from './linear-smoothing';
+import {
+  mapEachChannel,
+  requireFiniteChannels,
+  requireFiniteSamples,
+  type Channels,
+} from './samples';
 
 export const FIVE_POINT_CUBIC_WEIGHTS: readonly number[] = [-1 / 12, 1 / 3, 1 / 2, 1 / 3, -1 / 12];
 
@@ -43,52 +53,49 @@ export interface FivePointCubicOptions {
   readonly ends?: FivePointEnds;
 }
 
-/** The lecture's parabola through the points at 0, 2, 3, read at 1: P₂ + (P₀ − P₃)/3. */
-const parabolaAtSecond = (p0: Vec3, p2: Vec3, p3: Vec3): Vec3 => [
-  p2[0] + (p0[0] - p3[0]) / 3,
-  p2[1] + (p0[1] - p3[1]) / 3,
-  p2[2] + (p0[2] - p3[2]) / 3,
-];
-
-const average = (a: Vec3, b: Vec3): Vec3 => [
-  0.5 * (a[0] + b[0]),
-  0.5 * (a[1] + b[1]),
-  0.5 * (a[2] + b[2]),
-];
+export function fivePointCubicChannels(
+  channels: Channels,
+  options: FivePointCubicOptions = {},
+): ChannelSmoothing {
+  requireFiniteChannels(channels);
+  const ends = options.ends ?? 'lecture';
+  const base = { method: '5-point cubic', weights: FIVE_POINT_CUBIC_WEIGHTS, ends };
+  if (ends !== 'lecture' && ends !== 'lecture-averaged') {
+    return {
+      ...base,
+      channels: filterChannels(channels, FIVE_POINT_CUBIC_WEIGHTS, ends),
+      fallback: null,
+    };
+  }
+  const n = channels.x.length;
+  if (n < 4) {
+    return {
+      ...base,
+      channels: mapEachChannel(channels, (c) => Float64Array.from(c)),
+      fallback: `${n} samples: the end rule needs at least 4, samples returned unchanged`,
+    };
+  }
+  const w = Float64Array.from(FIVE_POINT_CUBIC_WEIGHTS);
+  return {
+    ...base,
+    channels: mapEachChannel(channels, (c) => {
+      // Interior by the filter ('fixed' keeps P₀ and Pₙ; indices 1 and n − 2 are set below).
+      const out = n >= 5 ? filterChannel(c, w, 'fixed') : Float64Array.from(c);
+      // The lecture's parabola through the samples at 0, 2, 3, read at 1: P₂ + (P₀ − P₃)/3.
+      const first = c[2]! + (c[0]! - c[3]!) / 3;
+      const last = c[n - 3]! + (c[n - 1]! - c[n - 4]!) / 3;
+      out[1] = ends === 'lecture' ? first : 0.5 * (first + c[1]!);
+      out[n - 2] = ends === 'lecture' ? last : 0.5 * (last + c[n - 2]!);
+      return out;
+    }),
+    fallback: null,
+  };
+}
 
 export function fivePointCubic(
   points: readonly Vec3[],
   options: FivePointCubicOptions = {},
 ): Smoothing {
   requireFiniteSamples(points);
-  const ends = options.ends ?? 'lecture';
-  const base = {
-    method: '5-point cubic',
-    weights: FIVE_POINT_CUBIC_WEIGHTS,
-    ends,
-  };
-  if (ends !== 'lecture' && ends !== 'lecture-averaged') {
-    return {
-      ...base,
-      points: filterPoints(points, FIVE_POINT_CUBIC_WEIGHTS, ends),
-      fallback: null,
-    };
-  }
-  const n = points.length;
-  if (n < 4) {
-    return {
-      ...base,
-      points: points.slice(),
-      fallback: `${n} samples: the end rule needs at least 4, samples returned unchanged`,
-    };
-  }
-  // Interior by the filter ('fixed' is overwritten at indices 0, 1, n − 2, n − 1 below).
-  const out = n >= 5 ? filterPoints(points, FIVE_POINT_CUBIC_WEIGHTS, 'fixed') : points.slice();
-  const first = parabolaAtSecond(points[0]!, points[2]!, points[3]!);
-  const last = parabolaAtSecond(points[n - 1]!, points[n - 3]!, points[n - 4]!);
-  out[0] = points[0]!;
-  out[n - 1] = points[n - 1]!;
-  out[1] = ends === 'lecture' ? first : average(first, points[1]!);
-  out[n - 2] = ends === 'lecture' ? last : average(last, points[n - 2]!);
-  return { ...base, points: out, fallback: null };
+  return viaChannels(points, options, fivePointCubicChannels);
 }

@@ -6,7 +6,7 @@
  */
 import type { Vec3 } from '../vector';
 import { filterChannel, type EndMode } from './fir';
-import { mapChannels } from './samples';
+import { channelsOf, mapEachChannel, pointsOf, type Channels } from './samples';
 
 export interface Smoothing {
   /** A short name for tables ("3-point average ×2", "Savitzky–Golay 7/2"). */
@@ -23,14 +23,38 @@ export interface Smoothing {
   readonly fallback: string | null;
 }
 
+/** The channel form of a smoother's result: the same fields with `channels` for `points`. */
+export interface ChannelSmoothing extends Omit<Smoothing, 'points'> {
+  readonly channels: Channels;
+}
+
 /** @internal All three channels through one FIR filter. */
-export function filterPoints(
+export function filterChannels(
+  channels: Channels,
+  weights: readonly number[],
+  mode: EndMode,
+  constant: Vec3 = [0, 0, 0],
+): Channels {
+  const w = Float64Array.from(weights);
+  return mapEachChannel(channels, (channel, axis) =>
+    filterChannel(channel, w, mode, constant[axis]!),
+  );
+}
+
+/** @internal All three coordinates of Vec3 samples through one FIR filter. */
+export const filterPoints = (
   points: readonly Vec3[],
   weights: readonly number[],
   mode: EndMode,
   constant: Vec3 = [0, 0, 0],
-): Vec3[] {
-  const w = Float64Array.from(weights);
-  let axis = 0;
-  return mapChannels(points, (channel) => filterChannel(channel, w, mode, constant[axis++]!));
+): Vec3[] => pointsOf(filterChannels(channelsOf(points), weights, mode, constant));
+
+/** @internal A Vec3 smoother from its channel form. */
+export function viaChannels<O>(
+  points: readonly Vec3[],
+  options: O,
+  smoother: (channels: Channels, options: O) => ChannelSmoothing,
+): Smoothing {
+  const { channels, ...rest } = smoother(channelsOf(points), options);
+  return { ...rest, points: pointsOf(channels) };
 }

@@ -21,8 +21,13 @@
  */
 import { requireFinite } from '../errors';
 import type { Vec3 } from '../vector';
-import type { Smoothing } from './linear-smoothing';
-import { requireFiniteSamples, requirePositive } from './samples';
+import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
+import {
+  requireFiniteChannels,
+  requireFiniteSamples,
+  requirePositive,
+  type Channels,
+} from './samples';
 
 export interface OneEuroParameters {
   /** Cutoff at rest, Hz (the paper's f_cmin; 1 Hz is its starting suggestion). */
@@ -138,5 +143,57 @@ export function oneEuroFilter(
     ends: 'causal',
     fallback: null,
     cutoffs,
+  };
+}
+
+/**
+ * The channel form (each coordinate filtered on its own, as `oneEuroStep` does), without the
+ * per-sample state objects: the same outputs, for long recordings.
+ */
+export function oneEuroFilterChannels(
+  times: ArrayLike<number>,
+  channels: Channels,
+  parameters: OneEuroParameters,
+): ChannelSmoothing {
+  checkParameters(parameters);
+  requireFiniteChannels(channels);
+  const n = channels.x.length;
+  if (times.length !== n) {
+    throw new RangeError(`times (${times.length}) and samples (${n}) differ in length`);
+  }
+  for (let i = 0; i < n; i++) requireFinite(times[i]!, `times[${i}]`);
+  const minCutoff = parameters.minCutoff;
+  const beta = parameters.beta;
+  const derivativeCutoff = parameters.derivativeCutoff ?? 1;
+  const fromFiltered = (parameters.derivativeOf ?? 'filtered') === 'filtered';
+  const filter = (c: Float64Array): Float64Array => {
+    const out = new Float64Array(n);
+    if (n === 0) return out;
+    let value = c[0]!;
+    let raw = c[0]!;
+    let derivative = 0;
+    let time = times[0]!;
+    out[0] = value;
+    for (let i = 1; i < n; i++) {
+      const period = times[i]! - time;
+      if (period > 0) {
+        const x = c[i]!;
+        const aD = oneEuroAlpha(derivativeCutoff, period);
+        derivative = aD * ((x - (fromFiltered ? value : raw)) / period) + (1 - aD) * derivative;
+        const a = oneEuroAlpha(minCutoff + beta * Math.abs(derivative), period);
+        value = a * x + (1 - a) * value;
+        raw = x;
+        time = times[i]!;
+      }
+      out[i] = value;
+    }
+    return out;
+  };
+  return {
+    method: `One Euro (${parameters.minCutoff} Hz, β = ${parameters.beta})`,
+    channels: { x: filter(channels.x), y: filter(channels.y), z: filter(channels.z) },
+    weights: null,
+    ends: 'causal',
+    fallback: null,
   };
 }

@@ -41,6 +41,53 @@ export function requirePositive(value: number, name: string): number {
   return value;
 }
 
+/**
+ * Samples stored as three coordinate arrays (x, y, z): the allocation-free form of the
+ * smoothers for large captures (10⁵ samples as Vec3 tuples cost more to allocate than to filter;
+ * see bench/smoothing.ts). Every smoother has a `…Channels` form that takes and returns these.
+ */
+export interface Channels {
+  readonly x: Float64Array;
+  readonly y: Float64Array;
+  readonly z: Float64Array;
+}
+
+/** Checks that the three channels have one length and only finite values (RangeError). */
+export function requireFiniteChannels(channels: Channels, name = 'channels'): Channels {
+  const n = channels.x.length;
+  if (channels.y.length !== n || channels.z.length !== n) {
+    throw new RangeError(`${name}: x, y and z differ in length`);
+  }
+  for (const axis of ['x', 'y', 'z'] as const) {
+    const c = channels[axis];
+    for (let i = 0; i < n; i++) {
+      if (!Number.isFinite(c[i]!))
+        throw new RangeError(`${name}.${axis}[${i}] must be a finite number, got ${c[i]}`);
+    }
+  }
+  return channels;
+}
+
+/** Vec3 samples as channels. */
+export function channelsOf(points: readonly Vec3[]): Channels {
+  const [x, y, z] = toChannels(points);
+  return { x, y, z };
+}
+
+/** Channels as Vec3 samples. */
+export const pointsOf = (channels: Channels): Vec3[] =>
+  fromChannels(channels.x, channels.y, channels.z);
+
+/** @internal The same operation on each channel (axis 0, 1, 2). */
+export const mapEachChannel = (
+  channels: Channels,
+  operation: (channel: Float64Array, axis: number) => Float64Array,
+): Channels => ({
+  x: operation(channels.x, 0),
+  y: operation(channels.y, 1),
+  z: operation(channels.z, 2),
+});
+
 /** @internal The three coordinate channels of the samples. */
 export function toChannels(points: readonly Vec3[]): [Float64Array, Float64Array, Float64Array] {
   const n = points.length;

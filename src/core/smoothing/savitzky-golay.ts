@@ -25,8 +25,14 @@
 import { householderLeastSquares } from '../fitting/householder-qr';
 import type { Vec3 } from '../vector';
 import { filterChannel, type ExtensionMode } from './fir';
-import type { Smoothing } from './linear-smoothing';
-import { mapChannels, requireCount, requireFiniteSamples } from './samples';
+import { viaChannels, type ChannelSmoothing, type Smoothing } from './linear-smoothing';
+import {
+  mapEachChannel,
+  requireCount,
+  requireFiniteChannels,
+  requireFiniteSamples,
+  type Channels,
+} from './samples';
 import { requireFiniteVec3 } from '../errors';
 
 export type SavitzkyGolayMode = 'interp' | ExtensionMode;
@@ -90,33 +96,37 @@ export function savitzkyGolayWeights(window: number, order: number): number[] {
   return leastSquaresReadWeights(nodes, order, 0);
 }
 
-export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOptions): Smoothing {
-  requireFiniteSamples(points);
+export function savitzkyGolayChannels(
+  channels: Channels,
+  options: SavitzkyGolayOptions,
+): ChannelSmoothing {
+  requireFiniteChannels(channels);
   const { window, order } = options;
   const m = checkWindow(window, order);
   const mode = options.mode ?? 'interp';
   const constant = requireFiniteVec3(options.constant ?? [0, 0, 0], 'constant');
   const weights = savitzkyGolayWeights(window, order);
   const base = { method: `Savitzky–Golay ${window}/${order}`, weights, ends: mode };
-  const n = points.length;
+  const n = channels.x.length;
+  const w = Float64Array.from(weights);
   if (mode !== 'interp') {
-    const w = Float64Array.from(weights);
-    let axis = 0;
     return {
       ...base,
-      points: mapChannels(points, (c) => filterChannel(c, w, mode, constant[axis++]!)),
+      channels: mapEachChannel(channels, (c, axis) => filterChannel(c, w, mode, constant[axis]!)),
       fallback: null,
     };
   }
   if (n < window) {
-    if (n === 0) return { ...base, points: [], fallback: null };
-    const degree = Math.min(order, n - 1);
+    const degree = Math.max(0, Math.min(order, n - 1));
     const nodes = Array.from({ length: n }, (_, i) => i);
-    const rows = nodes.map((i) => leastSquaresReadWeights(nodes, degree, i));
+    const rows = n === 0 ? [] : nodes.map((i) => leastSquaresReadWeights(nodes, degree, i));
     return {
       ...base,
-      points: mapChannels(points, (c) => applyRows(c, rows, 0)),
-      fallback: `${n} samples are fewer than the window ${window}: one degree-${degree} least-squares polynomial through all of them`,
+      channels: mapEachChannel(channels, (c) => applyRows(c, rows, 0)),
+      fallback:
+        n === 0
+          ? null
+          : `${n} samples are fewer than the window ${window}: one degree-${degree} least-squares polynomial through all of them`,
     };
   }
   const nodes = Array.from({ length: window }, (_, i) => i);
@@ -124,10 +134,9 @@ export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOpt
   const tailRows = Array.from({ length: m }, (_, i) =>
     leastSquaresReadWeights(nodes, order, window - m + i),
   );
-  const w = Float64Array.from(weights);
   return {
     ...base,
-    points: mapChannels(points, (c) => {
+    channels: mapEachChannel(channels, (c) => {
       const out = filterChannel(c, w, 'constant');
       const head = applyRows(c, headRows, 0);
       const tail = applyRows(c, tailRows, n - window);
@@ -139,6 +148,11 @@ export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOpt
     }),
     fallback: null,
   };
+}
+
+export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOptions): Smoothing {
+  requireFiniteSamples(points);
+  return viaChannels(points, options, savitzkyGolayChannels);
 }
 
 /** out[r] = Σᵢ rows[r][i] · channel[start + i]. */

@@ -10,12 +10,12 @@
  * the samples is kept, n/N of the capture).
  */
 import type { Vec3 } from '../vector';
-import { bsplineApproximation } from './bspline-approximation';
-import { convolve, type ConvolutionEnds } from './convolution';
+import { bsplineApproximation, bsplineApproximationChannels } from './bspline-approximation';
+import { convolve, convolveChannels, type ConvolutionEnds } from './convolution';
 import type { EndMode } from './fir';
-import { fivePointCubic, type FivePointEnds } from './five-point-cubic';
+import { fivePointCubic, fivePointCubicChannels, type FivePointEnds } from './five-point-cubic';
 import type { KernelSpec } from './kernels';
-import type { Smoothing } from './linear-smoothing';
+import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
 import {
   exponentialFrequencyResponse,
   measuredFrequencyResponse,
@@ -23,9 +23,15 @@ import {
   smootherReport,
   type SmootherReport,
 } from './metrics';
-import { oneEuroAlpha, oneEuroFilter, type OneEuroParameters } from './one-euro';
-import { savitzkyGolay, type SavitzkyGolayMode } from './savitzky-golay';
-import { threePointAverage } from './three-point-average';
+import {
+  oneEuroAlpha,
+  oneEuroFilter,
+  oneEuroFilterChannels,
+  type OneEuroParameters,
+} from './one-euro';
+import type { Channels } from './samples';
+import { savitzkyGolay, savitzkyGolayChannels, type SavitzkyGolayMode } from './savitzky-golay';
+import { threePointAverage, threePointAverageChannels } from './three-point-average';
 
 export type SmootherSpec =
   | { readonly method: 'three-point'; readonly passes?: number; readonly ends?: EndMode }
@@ -76,6 +82,33 @@ export function applySmoother(spec: SmootherSpec, capture: Capture): Smoothing |
     }
     case 'one-euro':
       return oneEuroFilter(capture.times, points, spec);
+  }
+}
+
+/**
+ * The same smoothing on channels (three Float64Arrays): no tuple per sample in or out, the form
+ * for 10⁵-sample captures (bench/smoothing.ts measures both).
+ */
+export function applySmootherToChannels(
+  spec: SmootherSpec,
+  times: ArrayLike<number>,
+  channels: Channels,
+): ChannelSmoothing | string {
+  switch (spec.method) {
+    case 'three-point':
+      return threePointAverageChannels(channels, spec);
+    case 'five-point-cubic':
+      return fivePointCubicChannels(channels, spec);
+    case 'savitzky-golay':
+      return savitzkyGolayChannels(channels, spec);
+    case 'convolution':
+      return convolveChannels(channels, spec);
+    case 'bspline': {
+      const fit = bsplineApproximationChannels(channels, { ...spec, times });
+      return fit.ok ? fit : fit.message;
+    }
+    case 'one-euro':
+      return oneEuroFilterChannels(times, channels, spec);
   }
 }
 

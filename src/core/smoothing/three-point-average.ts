@@ -17,9 +17,14 @@
  */
 import { binomialCoefficient } from './binomial';
 import { filterChannel, type EndMode } from './fir';
-import { filterPointsMany } from './repeat';
-import type { Smoothing } from './linear-smoothing';
-import { requireCount, requireFiniteSamples } from './samples';
+import { viaChannels, type ChannelSmoothing, type Smoothing } from './linear-smoothing';
+import {
+  mapEachChannel,
+  requireCount,
+  requireFiniteChannels,
+  requireFiniteSamples,
+  type Channels,
+} from './samples';
 import type { Vec3 } from '../vector';
 
 export const THREE_POINT_WEIGHTS: readonly number[] = [0.25, 0.5, 0.25];
@@ -40,20 +45,31 @@ export function threePointWeights(passes: number): number[] {
   );
 }
 
+export function threePointAverageChannels(
+  channels: Channels,
+  options: ThreePointOptions = {},
+): ChannelSmoothing {
+  requireFiniteChannels(channels);
+  const passes = requireCount(options.passes ?? 1, 'passes', 1);
+  const ends = options.ends ?? 'fixed';
+  const w = Float64Array.from(THREE_POINT_WEIGHTS);
+  return {
+    method: passes === 1 ? '3-point average' : `3-point average ×${passes}`,
+    channels: mapEachChannel(channels, (channel) => {
+      let current = channel;
+      for (let pass = 0; pass < passes; pass++) current = filterChannel(current, w, ends);
+      return current;
+    }),
+    weights: threePointWeights(passes),
+    ends,
+    fallback: null,
+  };
+}
+
 export function threePointAverage(
   points: readonly Vec3[],
   options: ThreePointOptions = {},
 ): Smoothing {
   requireFiniteSamples(points);
-  const passes = requireCount(options.passes ?? 1, 'passes', 1);
-  const ends = options.ends ?? 'fixed';
-  const w = Float64Array.from(THREE_POINT_WEIGHTS);
-  const smoothed = filterPointsMany(points, passes, (channel) => filterChannel(channel, w, ends));
-  return {
-    method: passes === 1 ? '3-point average' : `3-point average ×${passes}`,
-    points: smoothed,
-    weights: threePointWeights(passes),
-    ends,
-    fallback: null,
-  };
+  return viaChannels(points, options, threePointAverageChannels);
 }

@@ -6,9 +6,10 @@
  * Towards B (optional): only the neighbours that bring the walk closer to B's vertex (in ground
  * distance) are candidates, and the lowest of them is taken even if it climbs; the walk then
  * always arrives ('reached-target'; at least one neighbour — the one towards B — is closer).
- * Greedy: it follows valleys locally but is not the shortest path, and on a grid its directions
- * are the 8 compass directions only (its length overestimates a smooth valley's by up to
- * ~8 % — the octile metric's worst case, 1/cos 22.5° ≈ 1.082).
+ * Greedy: it follows valleys locally but is not the shortest path; its steps take the 8 compass
+ * directions only, and towards B it may zigzag between two valley-floor cells, so its length is
+ * an upper bound that the table shows next to the smooth paths' (bench/surface.ts: 10.8 against
+ * 5.4–6.5 between the two hills).
  */
 import type { Vec3 } from '../vector';
 import { gridPoint, nearestVertex, polylineLength, type HeightGrid } from './grid';

@@ -1,7 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  applySmoother,
+  applySmootherToChannels,
+  channelsOf,
   generateCapture,
+  pointsOf,
   rmsDistance,
   runSmoother,
   type SmootherSpec,
@@ -53,6 +57,24 @@ describe.each(SPECS.map((spec) => [JSON.stringify(spec), spec] as const))('%s', 
           q.forEach((v, axis) =>
             expect(Math.abs(v - p[axis]!)).toBeLessThan(1e-9 * (1 + Math.abs(p[axis]!))),
           ),
+        );
+      }),
+      { numRuns: 15 },
+    );
+  });
+
+  it('the channel form gives the same samples as the Vec3 form', () => {
+    fc.assert(
+      fc.property(fc.array(point, { minLength: 0, maxLength: 30 }), (points) => {
+        const times = points.map((_, i) => i / 60);
+        const tuples = applySmoother(spec, { times, points });
+        const channels = applySmootherToChannels(spec, times, channelsOf(points));
+        if (typeof tuples === 'string' || typeof channels === 'string') {
+          expect(typeof channels).toBe(typeof tuples);
+          return;
+        }
+        pointsOf(channels.channels).forEach((p, i) =>
+          p.forEach((v, axis) => expect(v).toBeCloseTo(tuples.points[i]![axis]!, 9)),
         );
       }),
       { numRuns: 15 },

@@ -1,0 +1,128 @@
+/**
+ * Smoothing benchmark: every smoother of core/smoothing on one capture of 10⁵ samples (a 3D
+ * Lissajous path at 100 Hz with Gaussian noise and spikes, seed 1), milliseconds per call as the
+ * median of 15 timed calls after 5 untimed warm-ups, in both forms: channels (three
+ * Float64Arrays in and out, `applySmootherToChannels`) and Vec3 tuples (`applySmoother`, which
+ * allocates a tuple per sample). Targets (issue 11): ≤ 10 ms for the FIR kernels and the One
+ * Euro filter, ≤ 50 ms for the B-spline approximation. Readouts (RMS, response) are not timed:
+ * they are computed once per change in the app, not per sample.
+ * Writes bench/results/smoothing.json: rows { method, form, samples, millis, target }.
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { fromAxisAngle } from '../src/core/rotation/axis-angle';
+import {
+  applySmoother,
+  applySmootherToChannels,
+  channelsOf,
+  generateCapture,
+  kernelWeights,
+  smoothOrientations,
+  type Capture,
+  type SmootherSpec,
+} from '../src/core/smoothing';
+import { radians } from '../src/core/units';
+import type { BenchmarkSuite } from './suite';
+import { median } from './timing';
+
+const SAMPLES = 100_000;
+
+const CASES: readonly { readonly spec: SmootherSpec; readonly target: number }[] = [
+  { spec: { method: 'three-point' }, target: 10 },
+  { spec: { method: 'three-point', passes: 4 }, target: 10 },
+  { spec: { method: 'five-point-cubic' }, target: 10 },
+  { spec: { method: 'savitzky-golay', window: 11, order: 3 }, target: 10 },
+  { spec: { method: 'savitzky-golay', window: 11, order: 3, mode: 'mirror' }, target: 10 },
+  { spec: { method: 'convolution', kernel: { shape: 'box', halfWidth: 3 } }, target: 10 },
+  { spec: { method: 'convolution', kernel: { shape: 'tent', halfWidth: 4 } }, target: 10 },
+  { spec: { method: 'convolution', kernel: { shape: 'gaussian', sigma: 2 } }, target: 10 },
+  {
+    spec: { method: 'convolution', kernel: { shape: 'gaussian', sigma: 2, sampling: 'discrete' } },
+    target: 10,
+  },
+  { spec: { method: 'bspline', controlPoints: 500 }, target: 50 },
+  { spec: { method: 'one-euro', minCutoff: 1, beta: 0.05 }, target: 10 },
+];
+
+/** Results are kept here so no call can be optimized away. */
+const kept: unknown[] = [];
+
+function time(run: () => unknown): number {
+  for (let i = 0; i < 5; i++) kept[0] = run();
+  const trials: number[] = [];
+  for (let i = 0; i < 15; i++) {
+    const start = performance.now();
+    kept[0] = run();
+    trials.push(performance.now() - start);
+  }
+  return median(trials);
+}
+
+export const smoothingSuite: BenchmarkSuite = {
+  name: 'smoothing (10⁵ samples)',
+  run() {
+    const generated = generateCapture({
+      path: (t) => [Math.sin(0.3 * t), 0.5 * Math.sin(0.2 * t), Math.sin(0.2 * t + 0.7)],
+      rate: 100,
+      duration: (SAMPLES - 1) / 100,
+      noiseSigma: 0.01,
+      spikes: { probability: 0.01, magnitude: 0.2 },
+      seed: 1,
+    });
+    const capture: Capture = { times: generated.times, points: generated.points };
+    const channels = channelsOf(capture.points);
+    const times = Float64Array.from(capture.times);
+    type Row = {
+      method: string;
+      form: string;
+      samples: number;
+      millis: number;
+      target: number | null;
+    };
+    const rows: Row[] = [];
+    for (const { spec, target } of CASES) {
+      let name: string = spec.method;
+      const fast = time(() => {
+        const result = applySmootherToChannels(spec, times, channels);
+        if (typeof result !== 'string') name = result.method;
+        return result;
+      });
+      rows.push({
+        method: name,
+        form: 'channels',
+        samples: capture.points.length,
+        millis: fast,
+        target,
+      });
+      const tuples = time(() => applySmoother(spec, capture));
+      rows.push({
+        method: name,
+        form: 'Vec3[]',
+        samples: capture.points.length,
+        millis: tuples,
+        target: null,
+      });
+    }
+    const orientations = generated.times.map((t) => fromAxisAngle([0.3, 1, 0.2], radians(0.5 * t)));
+    const weights = kernelWeights({ shape: 'gaussian', sigma: 2 });
+    rows.push({
+      method: 'orientations: align, Gaussian σ = 2, renormalize',
+      form: 'Quaternion[]',
+      samples: orientations.length,
+      millis: time(() => smoothOrientations(orientations, weights)),
+      target: 10,
+    });
+    console.log('| method | form | samples | ms | target |');
+    console.log('|---|---|---:|---:|---:|');
+    for (const row of rows) {
+      const flag = row.target !== null && row.millis > row.target ? ' (over)' : '';
+      console.log(
+        `| ${row.method} | ${row.form} | ${row.samples} | ${row.millis.toFixed(2)}${flag} | ${row.target ?? ''} |`,
+      );
+    }
+    const out = join(dirname(fileURLToPath(import.meta.url)), 'results', 'smoothing.json');
+    mkdirSync(dirname(out), { recursive: true });
+    writeFileSync(out, `${JSON.stringify(rows, null, 2)}\n`);
+  },
+};
