@@ -15,9 +15,10 @@
  * error against the exact curve is that of an x off by up to 1e-7, |Δy| ≈ 1e-7·|dy/dx|: 1.2e-4
  * for cubic-bezier(0, 1, 0, 1) at t = 1e-5, beside its vertical tangent.
  *
- * The DistanceTime methods solve to ε = CSS_BEZIER_EXACT_EPSILON (round-off) on the clamped time
- * by a guarded Newton–bisection (`solveParameter`), so s, v = y′/x′ and a = (y″x′ − y′x″)/x′³
- * agree to round-off. x1, x2 ∈ [0, 1] make x(u) non-decreasing, so the root is unique.
+ * The DistanceTime methods solve on the clamped time to the last bits of u (a guarded
+ * Newton–bisection, `solveParameter` to |x(u) − t| < CSS_BEZIER_EXACT_EPSILON, then safeguarded
+ * Newton to a relative step of 4 ulps), so s, v = y′/x′ and a = (y″x′ − y′x″)/x′³ agree to
+ * round-off, also at tiny t beside a vertical tangent. x1, x2 ∈ [0, 1] make x(u) non-decreasing, so the root is unique.
  *
  * Vertical tangents: x′(u) = 0 only at u = 0 (x1 = 0), u = 1 (x2 = 1) or u = ½ (x1 = 1, x2 = 0).
  * There the velocity and acceleration are their limits along the curve (Taylor expansion at u,
@@ -162,11 +163,33 @@ export function cssCubicBezier(x1: number, y1: number, x2: number, y2: number): 
     return sampleY(browserParameter(time));
   };
 
+  /**
+   * u(t) to the last bits of u, for the DistanceTime methods: from `solveParameter`'s answer
+   * (|x(u) − t| < CSS_BEZIER_EXACT_EPSILON, absolute), Newton steps safeguarded by the bracket
+   * x(low) < t < x(high) (bisection where a step would leave it) until a step is below 4 ulps of
+   * u. The absolute test alone is not enough beside a vertical tangent at a tiny t: with x = u³
+   * it accepts any u < 7e-6 for t < 4e-16. Usually 0–2 extra steps; bisection from the bracket
+   * [0, 1] reaches any double in ≤ 1100 halvings (the cap).
+   */
   const parameterAt = (time: number): number => {
     const t = checkedTime(time);
     if (t === 0) return 0;
     if (t === 1) return 1;
-    return solveParameter(t, CSS_BEZIER_EXACT_EPSILON);
+    let u = solveParameter(t, CSS_BEZIER_EXACT_EPSILON);
+    let low = 0;
+    let high = 1;
+    for (let i = 0; i < 1100; i++) {
+      const error = sampleX(u) - t;
+      if (error === 0) return u;
+      if (error < 0) low = u;
+      else high = u;
+      let next = u - error / derivativeX(u);
+      if (!(next > low && next < high)) next = 0.5 * (low + high);
+      if (Math.abs(next - u) <= 4 * Number.EPSILON * u || next === low || next === high)
+        return next;
+      u = next;
+    }
+    return u;
   };
 
   const xTaylor = (u: number) => [sampleX(u), derivativeX(u), 3 * ax * u + bx, ax];

@@ -81,6 +81,17 @@ describe('cssCubicBezier', () => {
     expect(error).toBeLessThan(1.3e-4);
   });
 
+  it('solves to the last bits of u at tiny times beside a vertical tangent (not only |x − t| < 4e-16)', () => {
+    // x = u³, y = 1 − (1 − u)³: s(t) = 1 − (1 − ∛t)³ ≈ 3∛t. An absolute test on x accepted any
+    // u < 7e-6 for t < 4e-16, an error of up to 2e-5 in s.
+    const curve = cssCubicBezier(0, 1, 0, 1);
+    for (const t of [1e-30, 1e-18, 1e-12, 1e-6]) {
+      const c = Math.cbrt(t);
+      const exact = 3 * c - 3 * c * c + c * c * c; // 1 − (1 − c)³ without the cancellation
+      expect(Math.abs(curve.position(t) - exact)).toBeLessThan(1e-14 * exact);
+    }
+  });
+
   it('extrapolates outside [0, 1] with Chromium’s end gradients', () => {
     expect(ease.progress(-0.5)).toBeCloseTo(-0.2, 15); // y1/x1 = 0.4
     expect(ease.progress(1.5)).toBe(1); // (y2 − 1)/(x2 − 1) = 0
