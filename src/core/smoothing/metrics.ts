@@ -128,8 +128,9 @@ export function measuredFrequencyResponse(
       yc += y * c;
       ys += y * s;
     }
+    // At f = ½ the sine vanishes on the samples: only the cosine is fitted.
+    if (ss < 1e-9 * cc) return Math.abs(yc / cc);
     const det = cc * ss - cs * cs;
-    if (!(Math.abs(det) > 1e-12 * cc * ss)) return Math.abs(yc / cc);
     const a = (yc * ss - ys * cs) / det;
     const b = (ys * cc - yc * cs) / det;
     return Math.hypot(a, b);

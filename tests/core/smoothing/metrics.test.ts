@@ -40,6 +40,17 @@ describe('frequency response', () => {
     measured.gains.forEach((g, i) => expect(Math.abs(g - closed.gains[i]!)).toBeLessThan(1e-3));
   });
 
+  it('measured response at Nyquist fits the cosine alone (the sine vanishes on the samples)', () => {
+    const measured = measuredFrequencyResponse(
+      (p) => filterPoints(p, threePointWeights(1), 'mirror'),
+      512,
+      [0.5],
+    );
+    expect(measured.gains[0]).toBeLessThan(1e-12);
+    const identity = measuredFrequencyResponse((p) => p, 512, [0.5]);
+    expect(identity.gains[0]).toBeCloseTo(1, 12);
+  });
+
   it('exponential average: 1 at f = 0 and α/(2 − α) at Nyquist', () => {
     const { gains } = exponentialFrequencyResponse(0.3);
     expect(gains[0]).toBeCloseTo(1, 15);
