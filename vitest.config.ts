@@ -20,6 +20,7 @@ export default defineConfig({
             'tests/core/**/*.test.ts',
             'tests/sim/**/*.test.ts',
             'tests/tooling/**/*.test.ts',
+            'tests/ui/**/*.test.ts',
           ],
         },
       },

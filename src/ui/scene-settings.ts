@@ -61,25 +61,25 @@ export function mountSceneSettings(container: HTMLElement, context: AppContext):
   const axes = checkbox((on) => store.update((scene) => setView(scene, { axes: on })));
 
   root.append(
-    labelled('Title', title, 'scene-title'),
-    labelled('Notes', notes, 'scene-notes'),
+    labelled('Title', title, { id: 'scene-title' }),
+    labelled('Notes', notes, { id: 'scene-notes' }),
     element('fieldset', {
       className: 'fieldset',
       children: [
         element('legend', { text: 'Beads (the lecture’s first picture)' }),
-        labelled('Beads per curve', count, 'scene-bead-count'),
+        labelled('Beads per curve', count, { id: 'scene-bead-count' }),
         countMessage,
-        labelled('Equal Δu (parameter steps)', equalU, 'scene-equal-u'),
-        labelled('Equal Δs (arc-length steps)', equalS, 'scene-equal-s'),
+        labelled('Equal Δu (parameter steps)', equalU, { id: 'scene-equal-u' }),
+        labelled('Equal Δs (arc-length steps)', equalS, { id: 'scene-equal-s' }),
       ],
     }),
     element('fieldset', {
       className: 'fieldset',
       children: [
         element('legend', { text: 'Show' }),
-        labelled('Control polygon', polygon, 'scene-polygon'),
-        labelled('Grid', grid, 'scene-grid'),
-        labelled('Axes', axes, 'scene-axes'),
+        labelled('Control polygon', polygon, { id: 'scene-polygon' }),
+        labelled('Grid', grid, { id: 'scene-grid' }),
+        labelled('Axes', axes, { id: 'scene-axes' }),
       ],
     }),
   );

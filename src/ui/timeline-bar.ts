@@ -143,8 +143,8 @@ export function mountTimelineBar(
     element('div', {
       className: 'timeline__settings',
       children: [
-        labelled('Frames', framesInput, 'timeline-frames'),
-        labelled('fps', fpsInput, 'timeline-fps'),
+        labelled('Frames', framesInput, { id: 'timeline-frames' }),
+        labelled('fps', fpsInput, { id: 'timeline-fps' }),
         message,
       ],
     }),

@@ -1,23 +1,23 @@
 /**
  * The toolbar: the active curve's family and options (Catmull-Rom tension, B-spline order and
  * clamping), open/closed, the work plane, draw mode, point insert/delete, undo/redo and sharing.
- * Every control has a label or an accessible name, and a tooltip that names its shortcut.
+ * Every control has a label or an accessible name, and a tooltip that names its shortcut. What
+ * the controls show and what a family choice does are toolbar-model.ts (tested in Node).
  */
 import type { Scene } from '../sim/scene';
-import type { SceneStore } from '../sim/store';
-import { SCENE_LIMITS } from '../sim/schema';
+import type { CommitResult, SceneStore } from '../sim/store';
 import { sampleScenes, type SampleScene } from '../sim/default-scene';
 import type { Panel } from './context';
 import { button, element, labelled, select } from './dom';
 import type { EditorState } from './editor-state';
+import { createNumberField } from './fields/number-field';
+import { chooseVariant, toolbarView } from './toolbar-model';
 import {
   CURVE_VARIANTS,
   setBsplineClamped,
   setBsplineOrder,
   setClosed,
-  setCurveVariant,
   setTension,
-  variantOf,
   activeCurveId,
 } from '../sim/curves/edits';
 import { setWorkPlane } from '../sim/edits';
@@ -47,15 +47,48 @@ export function mountToolbar(
     attributes: { role: 'toolbar', 'aria-label': 'Editor tools' },
   });
   const curveId = (): string | null => activeCurveId(store.scene, editor.selection.curveId);
-  const editCurve = (change: (scene: Scene, id: string) => Scene, coalesce?: string): void => {
+  const editCurve = (
+    change: (scene: Scene, id: string) => Scene,
+    coalesce?: string,
+  ): CommitResult | undefined => {
     const id = curveId();
-    if (id === null) return;
-    store.update((scene) => change(scene, id), coalesce ? { coalesce } : undefined);
+    if (id === null) return undefined;
+    return store.update((scene) => change(scene, id), coalesce ? { coalesce } : undefined);
   };
 
-  const type = select(CURVE_VARIANTS, (variant) =>
-    editCurve((scene, id) => setCurveVariant(scene, id, variant)),
-  );
+  // A family the curve cannot take (one Bézier above the cap) is refused here, with the
+  // alternative offered as a button, instead of freezing the tab or failing silently.
+  const typeMessage = element('span', {
+    className: 'field__message',
+    attributes: { role: 'alert', 'data-test': 'curve-type-message' },
+  });
+  const typeOffer = button('', '', () => undefined, { ariaLabel: null });
+  typeOffer.dataset.test = 'curve-type-offer';
+  typeOffer.hidden = true;
+  let offered: Scene | null = null;
+  typeOffer.addEventListener('click', () => {
+    if (offered !== null) store.commit(offered);
+    clearTypeMessage();
+  });
+  const clearTypeMessage = (): void => {
+    typeMessage.textContent = '';
+    typeOffer.hidden = true;
+    offered = null;
+  };
+  const type = select(CURVE_VARIANTS, (variant) => {
+    const choice = chooseVariant(store.scene, editor.selection, variant);
+    clearTypeMessage();
+    if (choice.kind === 'edit') {
+      const result = store.commit(choice.scene);
+      if (!result.ok) typeMessage.textContent = result.message;
+    } else if (choice.kind === 'refused') {
+      typeMessage.textContent = choice.message;
+      typeOffer.textContent = choice.offer.label;
+      typeOffer.hidden = false;
+      offered = choice.offer.scene;
+    }
+    render();
+  });
   const closed = element('input', { attributes: { type: 'checkbox' } });
   closed.addEventListener('change', () =>
     editCurve((scene, id) => setClosed(scene, id, closed.checked)),
@@ -70,32 +103,22 @@ export function mountToolbar(
     editCurve((scene, id) => setTension(scene, id, Number(tension.value)), 'tension'),
   );
   tension.addEventListener('change', () => store.endGesture());
-  const tensionField = labelled('Tension', tension, 'toolbar-tension');
+  const tensionField = labelled('Tension', tension, { id: 'toolbar-tension' });
   tensionField.append(tensionValue);
 
-  const order = element('input', {
-    className: 'input input--short',
-    attributes: {
-      type: 'number',
-      min: String(SCENE_LIMITS.orderMin),
-      max: String(SCENE_LIMITS.orderMax),
-      step: '1',
-    },
-  });
-  order.addEventListener('change', () => {
-    const k = Number(order.value);
-    if (Number.isInteger(k) && k >= SCENE_LIMITS.orderMin && k <= SCENE_LIMITS.orderMax) {
-      editCurve((scene, id) => setBsplineOrder(scene, id, k));
-    } else {
-      render();
-    }
+  const orderField = createNumberField({
+    label: 'Order k',
+    id: 'toolbar-order',
+    labelClass: 'field',
+    inputClass: 'input input--short',
+    integer: true,
+    apply: (k) => editCurve((scene, id) => setBsplineOrder(scene, id, k)),
   });
   const clamped = element('input', { attributes: { type: 'checkbox' } });
   clamped.addEventListener('change', () =>
     editCurve((scene, id) => setBsplineClamped(scene, id, clamped.checked)),
   );
-  const orderField = labelled('Order k', order, 'toolbar-order');
-  const clampedField = labelled('Clamped', clamped, 'toolbar-clamped');
+  const clampedField = labelled('Clamped', clamped, { id: 'toolbar-clamped' });
 
   const plane = select(
     [
@@ -170,16 +193,18 @@ export function mountToolbar(
     examples,
     group(
       'Curve',
-      labelled('Curve', type, 'toolbar-curve-type'),
+      labelled('Curve', type, { id: 'toolbar-curve-type' }),
+      typeMessage,
+      typeOffer,
       tensionField,
-      orderField,
+      orderField.element,
       clampedField,
-      labelled('Closed', closed, 'toolbar-closed'),
+      labelled('Closed', closed, { id: 'toolbar-closed' }),
     ),
     group(
       'Drawing',
-      labelled('Plane', plane, 'toolbar-plane'),
-      labelled('Through selected point', through, 'toolbar-through'),
+      labelled('Plane', plane, { id: 'toolbar-plane' }),
+      labelled('Through selected point', through, { id: 'toolbar-through' }),
       draw,
       newCurve,
       deleteCurve,
@@ -192,28 +217,26 @@ export function mountToolbar(
   container.append(root);
 
   function render(): void {
-    const scene = store.scene;
-    const id = curveId();
-    const curve = scene.curves.find((c) => c.id === id) ?? null;
-    for (const control of [type, closed, tension, order, clamped])
-      control.disabled = curve === null;
-    if (curve !== null) {
-      type.value = variantOf(curve);
-      closed.checked = curve.closed;
-      tension.value = String(curve.catmullRom.tension);
-      tensionValue.textContent = curve.catmullRom.tension.toFixed(2);
-      order.value = String(curve.bspline.order);
-      clamped.checked = curve.bspline.clamped;
+    const view = toolbarView(store.scene, editor.selection);
+    for (const control of [type, closed, tension, orderField.input, clamped])
+      control.disabled = !view.hasCurve;
+    if (view.variant !== null) {
+      type.value = view.variant;
+      closed.checked = view.closed;
+      tension.value = String(view.tension);
+      tensionValue.textContent = view.tensionText;
+      orderField.setLimits({ min: view.orderMin, max: view.orderMax });
+      orderField.show(view.order);
+      clamped.checked = view.clamped;
     }
-    tensionField.hidden = curve?.type !== 'catmull-rom';
-    orderField.hidden = curve?.type !== 'bspline';
-    clampedField.hidden = curve?.type !== 'bspline';
-    plane.value = scene.view.workPlane;
+    tensionField.hidden = !view.showTension;
+    orderField.element.hidden = !view.showBspline;
+    clampedField.hidden = !view.showBspline;
+    plane.value = view.workPlane;
     through.checked = editor.planeThroughSelected;
     draw.setAttribute('aria-pressed', String(editor.drawMode));
-    const hasPoint = editor.selection.pointIndex !== null;
-    insert.disabled = !hasPoint;
-    remove.disabled = !hasPoint;
+    insert.disabled = !view.hasPoint;
+    remove.disabled = !view.hasPoint;
     undo.disabled = !store.canUndo;
     redo.disabled = !store.canRedo;
   }

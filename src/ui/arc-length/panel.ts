@@ -17,15 +17,8 @@ import { curveOf, parametrizationOf } from '../../sim/build-curve';
 import type { CurveSpec, Scene } from '../../sim/scene';
 import { EQUAL_S_COLOR, EQUAL_U_COLOR } from '../../sim/arc-length/palette';
 import type { AppContext, Panel } from '../context';
-import {
-  element,
-  ensurePanelStyle,
-  fillTable,
-  frameThrottle,
-  labelled,
-  numberInput,
-  setInputValue,
-} from '../plot/dom';
+import { element, fillTable, frameThrottle, labelled, PANEL_LABEL } from '../dom';
+import { createNumberField } from '../fields/number-field';
 import { createPlot, type PlotMarker, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
 import {
@@ -37,6 +30,9 @@ import {
 
 /** Samples of the two plots (plus every breakpoint of the curve). */
 const PLOT_SAMPLES = 300;
+/** The largest forward-difference table and Gauss rule the panel computes. */
+const MAXIMUM_INTERVALS = 4096;
+const MAXIMUM_GAUSS_POINTS = 24;
 const G_COLOR = '#1f6feb';
 const SPEED_COLOR = '#0c8599';
 const TABLE_COLOR = '#868e96';
@@ -49,7 +45,7 @@ function methodRow(
   const tr = element('tr');
   tr.dataset.method = row.id;
   tr.title = row.explanation;
-  const name = element('th', row.name);
+  const name = element('th', { text: row.name });
   name.setAttribute('scope', 'row');
   tr.append(name, ...cells);
   return tr;
@@ -71,39 +67,41 @@ const speedAt = (curve: Curve, u: number): number => {
 };
 
 export function mountArcLengthPanel(container: HTMLElement, context: AppContext): Panel {
-  ensurePanelStyle();
   const store = context.store;
   let options: MethodOptions = DEFAULT_METHOD_OPTIONS;
   let queryFraction = 0.5;
 
-  const root = element('section', '', 'ml-panel ml-arc-length-panel');
+  const root = element('section', { className: 'ml-panel ml-arc-length-panel' });
   root.setAttribute('aria-label', 'Arc length: methods and plots');
-  const heading = element('p', '', 'ml-note');
-  const empty = element('p', 'Draw a curve with at least two points to measure its length.');
+  const heading = element('p', { className: 'ml-note' });
+  const empty = element('p', {
+    text: 'Draw a curve with at least two points to measure its length.',
+  });
 
-  const settings = element('div', '', 'ml-row');
-  const intervalsInput = numberInput(
-    1,
-    (value) => {
-      options = { ...options, intervals: Math.min(4096, Math.max(1, Math.round(value))) };
+  const settings = element('div', { className: 'ml-row' });
+  const intervalsField = createNumberField({
+    label: 'forward-difference steps',
+    field: 'intervals',
+    min: 1,
+    max: MAXIMUM_INTERVALS,
+    integer: true,
+    apply: (value) => {
+      options = { ...options, intervals: value };
       draw.schedule();
     },
-    { min: 1, max: 4096 },
-  );
-  intervalsInput.dataset.field = 'intervals';
-  const gaussInput = numberInput(
-    1,
-    (value) => {
-      options = { ...options, gaussPoints: Math.min(24, Math.max(2, Math.round(value))) };
+  });
+  const gaussField = createNumberField({
+    label: 'Gauss points',
+    field: 'gauss-points',
+    min: 2,
+    max: MAXIMUM_GAUSS_POINTS,
+    integer: true,
+    apply: (value) => {
+      options = { ...options, gaussPoints: value };
       draw.schedule();
     },
-    { min: 2, max: 24 },
-  );
-  gaussInput.dataset.field = 'gauss-points';
-  settings.append(
-    labelled('forward-difference steps', intervalsInput),
-    labelled('Gauss points', gaussInput),
-  );
+  });
+  settings.append(intervalsField.element, gaussField.element);
 
   const methodTable = element('table');
   methodTable.setAttribute('aria-label', 'Arc-length methods');
@@ -114,11 +112,11 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     true,
   );
   const methodBody = element('tbody');
-  const methodCaption = element('caption', '', 'ml-note');
+  const methodCaption = element('caption', { className: 'ml-note' });
   methodTable.append(methodCaption, methodHead, methodBody);
-  const explanations = element('ul', '', 'ml-note');
+  const explanations = element('ul', { className: 'ml-note' });
 
-  const queryRow = element('div', '', 'ml-row');
+  const queryRow = element('div', { className: 'ml-row' });
   const querySlider = element('input');
   querySlider.type = 'range';
   querySlider.min = '0';
@@ -131,14 +129,14 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     queryFraction = Number(querySlider.value);
     draw.schedule();
   });
-  queryRow.append(labelled('u given s at', querySlider), queryLabel);
+  queryRow.append(labelled('u given s at', querySlider, PANEL_LABEL), queryLabel);
   const rootTable = element('table');
   rootTable.setAttribute('aria-label', 'Methods for u given s');
   const rootHead = element('thead');
   fillTable(rootHead, [['method', 'u', 'error', 'iterations', 'evaluations', 'time (µs)']], true);
   const rootBody = element('tbody');
   rootTable.append(rootHead, rootBody);
-  const rootNotes = element('ul', '', 'ml-note');
+  const rootNotes = element('ul', { className: 'ml-note' });
 
   const plotHost = element('div');
   const lengthPlot = createPlot(plotHost, {
@@ -153,24 +151,24 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     y: { label: '|P′(u)|', unit: 'units / u', min: 0 },
     height: 170,
   });
-  const beadNote = element(
-    'p',
-    'Orange: beads at equal Δu. Blue: beads at equal Δs. Equal steps of u are not equal steps ' +
+  const beadNote = element('p', {
+    text:
+      'Orange: beads at equal Δu. Blue: beads at equal Δs. Equal steps of u are not equal steps ' +
       'of arc length: the blue beads crowd in u where the speed is high.',
-    'ml-note',
-  );
+    className: 'ml-note',
+  });
 
   const tables = element('div');
-  const methodWrap = element('div', '', 'ml-table-wrap');
+  const methodWrap = element('div', { className: 'ml-table-wrap' });
   methodWrap.append(methodTable);
-  const rootWrap = element('div', '', 'ml-table-wrap');
+  const rootWrap = element('div', { className: 'ml-table-wrap' });
   rootWrap.append(rootTable);
   tables.append(
-    element('h3', 'Curve length'),
+    element('h3', { text: 'Curve length' }),
     settings,
     methodWrap,
     explanations,
-    element('h3', 'Finding u given s'),
+    element('h3', { text: 'Finding u given s' }),
     queryRow,
     rootWrap,
     rootNotes,
@@ -197,8 +195,8 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
     const spec = measuredCurve(scene, context);
     empty.hidden = spec !== null;
     plotHost.hidden = beadNote.hidden = tables.hidden = spec === null;
-    setInputValue(intervalsInput, String(options.intervals));
-    setInputValue(gaussInput, String(options.gaussPoints));
+    intervalsField.show(options.intervals);
+    gaussField.show(options.gaussPoints);
     if (!spec) {
       heading.textContent = '';
       return;
@@ -229,18 +227,25 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
       ...rows.map((row) =>
         methodRow(
           row,
-          element('td', row.value === null ? 'n/a' : row.value.toPrecision(10)),
-          element('td', row.error === null ? dash : formatValue(row.error, 2)),
-          element('td', row.errorEstimate === null ? dash : formatValue(row.errorEstimate, 2)),
-          element('td', row.evaluations === null ? dash : String(row.evaluations)),
-          element('td', row.microseconds === null ? dash : formatValue(row.microseconds, 3)),
+          element('td', { text: row.value === null ? 'n/a' : row.value.toPrecision(10) }),
+          element('td', { text: row.error === null ? dash : formatValue(row.error, 2) }),
+          element('td', {
+            text: row.errorEstimate === null ? dash : formatValue(row.errorEstimate, 2),
+          }),
+          element('td', { text: row.evaluations === null ? dash : String(row.evaluations) }),
+          element('td', {
+            text: row.microseconds === null ? dash : formatValue(row.microseconds, 3),
+          }),
         ),
       ),
     );
     explanations.replaceChildren(
       ...rows.map((row) => {
         const item = element('li');
-        item.append(element('strong', `${row.name}: `), document.createTextNode(row.explanation));
+        item.append(
+          element('strong', { text: `${row.name}: ` }),
+          document.createTextNode(row.explanation),
+        );
         if (row.note) item.append(document.createTextNode(` (${row.note})`));
         return item;
       }),
@@ -256,18 +261,21 @@ export function mountArcLengthPanel(container: HTMLElement, context: AppContext)
       ...rows.map((row) =>
         methodRow(
           row,
-          element('td', row.u === null ? `fails: ${row.note}` : row.u.toPrecision(12)),
-          element('td', row.error === null ? dash : formatValue(row.error, 2)),
-          element('td', row.iterations === null ? dash : String(row.iterations)),
-          element('td', String(row.evaluations)),
-          element('td', formatValue(row.microseconds, 3)),
+          element('td', { text: row.u === null ? `fails: ${row.note}` : row.u.toPrecision(12) }),
+          element('td', { text: row.error === null ? dash : formatValue(row.error, 2) }),
+          element('td', { text: row.iterations === null ? dash : String(row.iterations) }),
+          element('td', { text: String(row.evaluations) }),
+          element('td', { text: formatValue(row.microseconds, 3) }),
         ),
       ),
     );
     rootNotes.replaceChildren(
       ...rows.map((row) => {
         const item = element('li');
-        item.append(element('strong', `${row.name}: `), document.createTextNode(row.explanation));
+        item.append(
+          element('strong', { text: `${row.name}: ` }),
+          document.createTextNode(row.explanation),
+        );
         if (row.note && row.u !== null) item.append(document.createTextNode(` (${row.note})`));
         return item;
       }),

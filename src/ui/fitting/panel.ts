@@ -11,19 +11,20 @@
  */
 import { fittedPosition, type BSplineFit } from '../../core/fitting/bspline-fit';
 import type { FitSpec } from '../../sim/scene';
+import type { CommitResult } from '../../sim/store';
 import { SCENE_LIMITS } from '../../sim/schema';
 import { evaluateObject } from '../../sim/evaluate';
 import type { AppContext, Panel } from '../context';
 import {
   button,
   element,
-  ensurePanelStyle,
   fillTable,
   frameThrottle,
   labelled,
-  numberInput,
-  setInputValue,
-} from '../plot/dom';
+  PANEL_BUTTON,
+  PANEL_LABEL,
+} from '../dom';
+import { createNumberField, type NumberField } from '../fields/number-field';
 import { createPlot, type PlotMarker, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
 import {
@@ -52,50 +53,68 @@ const tooLargeToCompare = (spec: FitSpec): boolean =>
   spec.samples.length * Math.max(spec.controlPoints, 6) ** 2 > COMPARISON_WORK_LIMIT;
 
 export function mountFittingPanel(container: HTMLElement, context: AppContext): Panel {
-  ensurePanelStyle();
   const store = context.store;
 
-  const root = element('section', '', 'ml-panel ml-fitting-panel');
+  const root = element('section', { className: 'ml-panel ml-fitting-panel' });
   root.setAttribute('aria-label', 'Curve fitting to position–time pairs');
-  const intro = element(
-    'p',
-    'Fit a B-spline P(t) = Σ Bᵢ Nᵢ,ₖ(t) to timed points (Pⱼ, tⱼ) by least squares: P = N B, ' +
+  const intro = element('p', {
+    text:
+      'Fit a B-spline P(t) = Σ Bᵢ Nᵢ,ₖ(t) to timed points (Pⱼ, tⱼ) by least squares: P = N B, ' +
       'solved through the normal equations NᵀN B = NᵀP (the lecture’s pseudoinverse) or by QR. ' +
       'Times are frames.',
-    'ml-note',
-  );
+    className: 'ml-note',
+  });
 
-  const sourceRow = element('div', '', 'ml-row');
+  const sourceRow = element('div', { className: 'ml-row' });
   sourceRow.append(
-    button('Load lecture example', () => loadLecture(), 'Seven position–time pairs, k = 4, n = 5'),
+    button(
+      'Load lecture example',
+      'Seven position–time pairs, k = 4, n = 5',
+      () => loadLecture(),
+      PANEL_BUTTON,
+    ),
     button(
       'Load ill-conditioned example',
-      () => store.update((scene) => withFit(scene, illConditionedFit())),
       'Samples that starve two knot spans: κ(N) ≈ 2e7, the normal equations break down, QR fits',
+      () => store.update((scene) => withFit(scene, illConditionedFit())),
+      PANEL_BUTTON,
     ),
-    button('Add object position', () => addFromObject(), 'The moving object at the current frame'),
-    button('Add row', () => addRow()),
-    button('Clear', () => store.update((scene) => withFit(scene, null))),
+    button(
+      'Add object position',
+      'The moving object at the current frame',
+      () => addFromObject(),
+      PANEL_BUTTON,
+    ),
+    button('Add row', '', () => addRow(), PANEL_BUTTON),
+    button('Clear', '', () => store.update((scene) => withFit(scene, null)), PANEL_BUTTON),
   );
 
-  const shapeRow = element('div', '', 'ml-row');
-  const orderInput = numberInput(1, (k) => change((fit) => setShape(fit, k, fit.controlPoints)), {
+  const shapeRow = element('div', { className: 'ml-row' });
+  const orderField = createNumberField({
+    label: 'order k',
+    quantity: 'Order k',
+    field: 'order',
     min: SCENE_LIMITS.orderMin,
     max: SCENE_LIMITS.orderMax,
+    integer: true,
+    apply: (k) => change((fit) => setShape(fit, k, fit.controlPoints)),
   });
-  orderInput.dataset.field = 'order';
-  const countInput = numberInput(1, (n) => change((fit) => setShape(fit, fit.order, n)), {
+  const countField = createNumberField({
+    label: 'control points n',
+    quantity: 'Control points n',
+    field: 'control-points',
     min: SCENE_LIMITS.orderMin,
     max: SCENE_LIMITS.fitControlPoints,
+    integer: true,
+    apply: (n) => change((fit) => setShape(fit, fit.order, n)),
   });
-  countInput.dataset.field = 'control-points';
   const solverSelect = element('select');
   solverSelect.dataset.field = 'solver';
   for (const [value, label] of [
     ['normal-equations', 'normal equations (NᵀN) B = NᵀP'],
     ['qr', 'QR (Householder)'],
   ] as const) {
-    const option = element('option', label);
+    const option = element('option', { text: label });
     option.value = value;
     solverSelect.append(option);
   }
@@ -103,14 +122,14 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
     change((fit) => ({ ...fit, solver: solverSelect.value as FitSpec['solver'] })),
   );
   shapeRow.append(
-    labelled('order k', orderInput),
-    labelled('control points n', countInput),
-    labelled('solver', solverSelect),
+    orderField.element,
+    countField.element,
+    labelled('solver', solverSelect, PANEL_LABEL),
   );
 
-  const message = element('p', '', 'ml-error');
+  const message = element('p', { className: 'ml-error' });
   message.setAttribute('role', 'alert');
-  const stats = element('p', '', 'ml-note');
+  const stats = element('p', { className: 'ml-note' });
   stats.setAttribute('aria-live', 'polite');
 
   const sampleTable = element('table');
@@ -119,7 +138,7 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
   fillTable(sampleHead, [['#', 't (frame)', 'x', 'y', 'z', '|residual|', '']], true);
   const sampleBody = element('tbody');
   sampleTable.append(sampleHead, sampleBody);
-  const tableScroll = element('div', '', 'ml-scroll');
+  const tableScroll = element('div', { className: 'ml-scroll' });
   tableScroll.append(sampleTable);
 
   const plotHost = element('div');
@@ -136,14 +155,14 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
     height: 140,
   });
 
-  const wiggleHeading = element('h3', 'Higher order, more wiggle');
-  const wiggleNote = element(
-    'p',
-    'The same samples fitted with k = 2…6 (n raised to k where needed): how far the curve ' +
+  const wiggleHeading = element('h3', { text: 'Higher order, more wiggle' });
+  const wiggleNote = element('p', {
+    text:
+      'The same samples fitted with k = 2…6 (n raised to k where needed): how far the curve ' +
       'strays from the straight lines between consecutive samples, how much longer it is than ' +
       'they are, and how much it turns in all (∫|κ| ds).',
-    'ml-note',
-  );
+    className: 'ml-note',
+  });
   const wiggleTableElement = element('table');
   wiggleTableElement.setAttribute('aria-label', 'Deviation between samples by order');
   const wiggleHead = element('thead');
@@ -171,8 +190,8 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
 
   // ---- edits -------------------------------------------------------------------------------
 
-  function change(edit: (fit: FitSpec) => FitSpec): void {
-    store.update((scene) => withFit(scene, edit(scene.fit ?? EMPTY_FIT)));
+  function change(edit: (fit: FitSpec) => FitSpec): CommitResult {
+    return store.update((scene) => withFit(scene, edit(scene.fit ?? EMPTY_FIT)));
   }
 
   function loadLecture(): void {
@@ -206,8 +225,8 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
 
   function render(): void {
     const spec = store.scene.fit;
-    setInputValue(orderInput, String(spec?.order ?? EMPTY_FIT.order));
-    setInputValue(countInput, String(spec?.controlPoints ?? EMPTY_FIT.controlPoints));
+    orderField.show(spec?.order ?? EMPTY_FIT.order);
+    countField.show(spec?.controlPoints ?? EMPTY_FIT.controlPoints);
     solverSelect.value = spec?.solver ?? EMPTY_FIT.solver;
     const samples = spec?.samples ?? [];
     let fit: BSplineFit | null = null;
@@ -268,38 +287,47 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
     stats.textContent = parts.join(' ');
   }
 
+  /** The number fields of each sample row (t, x, y, z). */
+  const sampleFields: NumberField[][] = [];
+
   function renderTable(samples: FitSpec['samples'], fit: BSplineFit | null): void {
     if (sampleBody.rows.length !== samples.length) {
+      sampleFields.length = 0;
       sampleBody.replaceChildren(...samples.map((_, i) => sampleRow(i)));
     }
     samples.forEach((sample, i) => {
       const row = sampleBody.rows[i]!;
-      const inputs = row.querySelectorAll('input');
       const values = [sample.t, sample.p[0], sample.p[1], sample.p[2]];
-      inputs.forEach((input, c) => setInputValue(input, String(values[c])));
+      sampleFields[i]?.forEach((field, c) => field.show(values[c] ?? null));
       row.cells[5]!.textContent = fit?.ok ? formatValue(fit.residualLengths[i]!) : '—';
     });
   }
 
   function sampleRow(index: number): HTMLTableRowElement {
     const row = element('tr');
-    row.append(element('th', String(index + 1)));
+    row.append(element('th', { text: String(index + 1) }));
     const fields = ['t', 0, 1, 2] as const;
+    const rowFields: NumberField[] = [];
     fields.forEach((field, c) => {
-      const cell = element('td');
-      const input = numberInput(field === 't' ? 1 : 0.1, (value) =>
-        change((fit) => editSample(fit, index, field, value)),
-      );
-      input.setAttribute(
-        'aria-label',
-        `sample ${index + 1} ${field === 't' ? 'time (frame)' : AXIS_NAMES[c - 1]}`,
-      );
-      cell.append(input);
-      row.append(cell);
+      const name = `sample ${index + 1} ${field === 't' ? 'time (frame)' : AXIS_NAMES[c - 1]}`;
+      const numberField = createNumberField({
+        label: name,
+        hiddenLabel: true,
+        apply: (value) => change((fit) => editSample(fit, index, field, value)),
+      });
+      numberField.input.setAttribute('aria-label', name);
+      rowFields.push(numberField);
+      row.append(element('td', { children: [numberField.element] }));
     });
+    sampleFields[index] = rowFields;
     row.append(element('td'));
     const remove = element('td');
-    const removeButton = button('×', () => change((fit) => removeSample(fit, index)));
+    const removeButton = button(
+      '×',
+      '',
+      () => change((fit) => removeSample(fit, index)),
+      PANEL_BUTTON,
+    );
     removeButton.setAttribute('aria-label', `remove sample ${index + 1}`);
     remove.append(removeButton);
     row.append(remove);
@@ -357,20 +385,20 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
         const tr = element('tr');
         if (row.order === spec.order) tr.setAttribute('aria-current', 'true');
         tr.append(
-          element('th', String(row.order)),
-          element('td', String(row.controlPoints)),
-          element('td', row.fit.ok ? formatValue(row.fit.rmsResidual) : '—'),
-          element(
-            'td',
-            row.deviation !== null ? formatValue(row.deviation) : row.fit.ok ? '—' : 'no fit',
-          ),
+          element('th', { text: String(row.order) }),
+          element('td', { text: String(row.controlPoints) }),
+          element('td', { text: row.fit.ok ? formatValue(row.fit.rmsResidual) : '—' }),
+          element('td', {
+            text: row.deviation !== null ? formatValue(row.deviation) : row.fit.ok ? '—' : 'no fit',
+          }),
         );
         const use = element('td');
         use.append(
           button(
             'Use',
-            () => change((f) => setShape(f, row.order, row.controlPoints)),
             `Fit with k = ${row.order}`,
+            () => change((f) => setShape(f, row.order, row.controlPoints)),
+            PANEL_BUTTON,
           ),
         );
         tr.append(use);

@@ -9,7 +9,7 @@ import { fromAxisAngle, toAxisAngle } from '../../core/rotation/axis-angle';
 import { EULER_ORDERS, fromEuler, toEuler, type EulerOrder } from '../../core/rotation/euler';
 import { degrees, radians, toDegrees, toRadians } from '../../core/units';
 import type { OrientationKey, Quaternion } from '../../sim/scene';
-import { element, labelled, setInputValue } from '../plot/dom';
+import { element, labelled, PANEL_LABEL, setInputValue } from '../dom';
 import { parseFiniteNumbers, parseKeyFrame } from './input';
 
 export interface KeyEditorActions {
@@ -39,16 +39,13 @@ const numberField = (label: string, name: string): HTMLInputElement => {
   input.size = 7;
   input.setAttribute('aria-label', label);
   input.autocomplete = 'off';
-  input.style.minWidth = '0';
-  input.style.width = '4.8em';
-  input.style.flex = '0 0 auto';
   return input;
 };
 
 export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
-  const root = element('div', '', 'orientation-key-editor');
-  const title = element('h3', 'Selected key');
-  const message = element('p', '', 'ml-error');
+  const root = element('div', { className: 'orientation-key-editor' });
+  const title = element('h3', { text: 'Selected key' });
+  const message = element('p', { className: 'ml-error' });
   message.setAttribute('role', 'alert');
   message.id = 'orientation-key-message';
 
@@ -70,8 +67,8 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
 
   // Frame.
   const frameInput = numberField('Key frame', 'frame');
-  const frameForm = element('form', '', 'ml-row');
-  frameForm.append(element('strong', 'Frame'), frameInput, submit('Move key'));
+  const frameForm = element('form', { className: 'ml-row' });
+  frameForm.append(element('strong', { text: 'Frame' }), frameInput, submit('Move key'));
   frameForm.addEventListener('submit', (event) => {
     event.preventDefault();
     if (!key) return;
@@ -86,7 +83,7 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   const orderSelect = element('select');
   orderSelect.setAttribute('aria-label', 'Euler order');
   for (const value of EULER_ORDERS) {
-    const option = element('option', value);
+    const option = element('option', { text: value });
     option.value = value;
     orderSelect.append(option);
   }
@@ -100,9 +97,12 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   );
   const eulerForm = element('form');
   eulerForm.append(
-    row(element('strong', 'Euler angles (°)'), labelled('order ', orderSelect)),
     row(
-      ...eulerInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
+      element('strong', { text: 'Euler angles (°)' }),
+      labelled('order ', orderSelect, PANEL_LABEL),
+    ),
+    row(
+      ...eulerInputs.map((input, i) => labelled(`${'xyz'[i]} `, input, PANEL_LABEL)),
       submit('Set Euler angles'),
     ),
   );
@@ -131,10 +131,10 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   const axisForm = element('form');
   axisForm.append(
     row(
-      element('strong', 'Axis–angle'),
-      ...axisInputs.map((input, i) => labelled(`${'xyz'[i]} `, input)),
+      element('strong', { text: 'Axis–angle' }),
+      ...axisInputs.map((input, i) => labelled(`${'xyz'[i]} `, input, PANEL_LABEL)),
     ),
-    row(labelled('angle (°) ', angleInput), submit('Set axis–angle')),
+    row(labelled('angle (°) ', angleInput, PANEL_LABEL), submit('Set axis–angle')),
   );
   axisForm.addEventListener('submit', (event) => {
     event.preventDefault();
@@ -157,12 +157,10 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
   });
 
   inputs.push(frameInput, ...eulerInputs, ...axisInputs, angleInput);
-  const note = element(
-    'p',
-    'Euler angles about the fixed x, y, z axes, applied in the chosen order (three.js convention). Axis–angle: any non-zero axis, right-hand rule.',
-    'ml-note',
-  );
-  root.style.cssText = 'display: grid; gap: 0.4rem;';
+  const note = element('p', {
+    text: 'Euler angles about the fixed x, y, z axes, applied in the chosen order (three.js convention). Axis–angle: any non-zero axis, right-hand rule.',
+    className: 'ml-note',
+  });
   root.append(title, frameForm, eulerForm, axisForm, message, note);
 
   function fill(): void {
@@ -199,13 +197,13 @@ export function createKeyEditor(actions: KeyEditorActions): KeyEditor {
 }
 
 function row(...children: HTMLElement[]): HTMLElement {
-  const node = element('div', '', 'ml-row');
+  const node = element('div', { className: 'ml-row' });
   node.append(...children);
   return node;
 }
 
 function submit(text: string): HTMLButtonElement {
-  const node = element('button', text);
+  const node = element('button', { text: text });
   node.type = 'submit';
   return node;
 }

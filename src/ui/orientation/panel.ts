@@ -24,7 +24,7 @@ import {
 import { angleFrom } from '../../core/rotation/rotation-vector';
 import { orientationAt } from '../../sim/orientation/paths';
 import type { AppContext, Panel } from '../context';
-import { button, checkbox, element, ensurePanelStyle, labelled } from '../plot/dom';
+import { button, checkbox, element, labelled, PANEL_BUTTON, PANEL_LABEL } from '../dom';
 import {
   moveKey,
   panelObject,
@@ -41,18 +41,16 @@ import { ORIENTATION_PRESETS } from '../../sim/orientation/presets';
 const DEGREES_PER_RADIAN = 180 / Math.PI;
 
 export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): Panel {
-  ensurePanelStyle();
-  const root = element('section', '', 'ml-panel orientation-panel');
+  const root = element('section', { className: 'ml-panel orientation-panel' });
   root.setAttribute('aria-label', 'Orientation');
-  const heading = element('h2', 'Orientation');
-  const objectLine = element('p', '', 'ml-note');
-  const empty = element(
-    'p',
-    'There is no moving object yet: add one to the scene to key its orientation.',
-    'ml-note',
-  );
+  const heading = element('h2', { text: 'Orientation' });
+  const objectLine = element('p', { className: 'ml-note' });
+  const empty = element('p', {
+    text: 'There is no moving object yet: add one to the scene to key its orientation.',
+    className: 'ml-note',
+  });
   const body = element('div');
-  body.style.display = 'contents';
+  body.classList.add('ml-contents');
   root.append(heading, objectLine, empty, body);
   container.append(root);
 
@@ -71,7 +69,7 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     ['keys', 'Interpolate orientation keys'],
     ['tangent', 'Face along the path (tangent)'],
   ] as const) {
-    const option = element('option', label);
+    const option = element('option', { text: label });
     option.value = value;
     modeSelect.append(option);
   }
@@ -80,51 +78,53 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
   );
   const methodSelect = element('select');
   for (const method of ORIENTATION_METHODS) {
-    const option = element('option', METHOD_LABELS[method]);
+    const option = element('option', { text: METHOD_LABELS[method] });
     option.value = method;
     methodSelect.append(option);
   }
   methodSelect.addEventListener('change', () =>
     change((spec) => setField(spec, 'method', methodSelect.value as OrientationMethod)),
   );
-  const methodNote = element('p', '', 'ml-note');
+  const methodNote = element('p', { className: 'ml-note' });
   const longPath = checkbox((checked) => change((spec) => setField(spec, 'longPath', checked)));
   const ghosts = checkbox((checked) => change((spec) => setField(spec, 'ghosts', checked)));
-  const legend = element('ul', '', 'orientation-legend');
+  const legend = element('ul', { className: 'orientation-legend' });
   legend.setAttribute('aria-label', 'Ghost colours');
-  legend.style.cssText = 'list-style: none; margin: 0; padding: 0; display: grid; gap: 0.15rem;';
   for (const method of GHOST_METHODS) {
     const item = element('li');
     const swatch = element('span');
-    swatch.style.cssText = `display: inline-block; width: 0.9em; height: 0.9em; margin-right: 0.4em; vertical-align: -0.1em; border-radius: 2px; background: ${METHOD_COLORS[method]};`;
+    swatch.classList.add('ml-swatch');
+    // The colour is the sim palette's (the ghosts in the 3D view use the same).
+    swatch.style.setProperty('--swatch', METHOD_COLORS[method]);
     item.append(
       swatch,
-      element('strong', `${METHOD_LABELS[method]}: `),
-      element('span', METHOD_DESCRIPTIONS[method], 'ml-note'),
+      element('strong', { text: `${METHOD_LABELS[method]}: ` }),
+      element('span', { text: METHOD_DESCRIPTIONS[method], className: 'ml-note' }),
     );
     legend.append(item);
   }
   const controls = element('div');
-  controls.style.cssText = 'display: grid; gap: 0.35rem;';
+  controls.classList.add('ml-stack');
   controls.append(
-    labelled('Mode ', modeSelect),
-    labelled('Method ', methodSelect),
+    labelled('Mode ', modeSelect, PANEL_LABEL),
+    labelled('Method ', methodSelect, PANEL_LABEL),
     methodNote,
-    labelled(' Take the long way round (q₂ → −q₂)', longPath),
-    labelled(' Show lerp, nlerp and slerp ghosts', ghosts),
+    labelled(' Take the long way round (q₂ → −q₂)', longPath, PANEL_LABEL),
+    labelled(' Show lerp, nlerp and slerp ghosts', ghosts, PANEL_LABEL),
     legend,
   );
   // The checkbox goes before its text.
   for (const input of [longPath, ghosts]) input.parentElement?.prepend(input);
 
   // Presets.
-  const presets = element('div', '', 'ml-row');
+  const presets = element('div', { className: 'ml-row' });
   presets.setAttribute('role', 'group');
   presets.setAttribute('aria-label', 'Presets');
-  const presetNote = element('p', '', 'ml-note');
+  const presetNote = element('p', { className: 'ml-note' });
   for (const preset of ORIENTATION_PRESETS) {
     const node = button(
       preset.label,
+      preset.description,
       () => {
         if (!object) return;
         const frames = ctx.store.scene.timeline.frames;
@@ -134,28 +134,29 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
         presetNote.textContent = preset.description;
         ctx.notify(`Preset: ${preset.label}`, 'info');
       },
-      preset.description,
+      PANEL_BUTTON,
     );
     presets.append(node);
   }
 
   // Keys.
-  const keyList = element('ol', '', 'orientation-keys');
+  const keyList = element('ol', { className: 'orientation-keys' });
   keyList.setAttribute('aria-label', 'Orientation keys');
-  keyList.style.cssText = 'margin: 0; padding-left: 1.6em; display: grid; gap: 0.15rem;';
   const addButton = button(
     'Add key at current frame',
-    () => addKey(),
     'Add an orientation key at the current frame, from the object’s orientation now',
+    () => addKey(),
+    PANEL_BUTTON,
   );
   const deleteButton = button(
     'Delete selected key',
-    () => deleteKey(),
     'Delete the selected orientation key',
+    () => deleteKey(),
+    PANEL_BUTTON,
   );
-  const keyButtons = element('div', '', 'ml-row');
+  const keyButtons = element('div', { className: 'ml-row' });
   keyButtons.append(addButton, deleteButton);
-  const keyNote = element('p', '', 'ml-note');
+  const keyNote = element('p', { className: 'ml-note' });
 
   const editor = createKeyEditor({
     moveKey(from, to) {
@@ -181,23 +182,22 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     ['local', 'the key’s own axes'],
     ['world', 'the world’s x, y, z'],
   ] as const) {
-    const option = element('option', label);
+    const option = element('option', { text: label });
     option.value = value;
     gizmoSpace.append(option);
   }
   gizmoSpace.addEventListener('change', () =>
     gizmo?.setSpace(gizmoSpace.value as 'local' | 'world'),
   );
-  const gizmoControls = element('div', '', 'orientation-gizmo-controls');
-  gizmoControls.style.cssText = 'display: grid; gap: 0.35rem;';
+  const gizmoControls = element('div', { className: 'orientation-gizmo-controls' });
+  gizmoControls.classList.add('ml-stack');
   gizmoControls.append(
-    labelled(' Rotate gizmo in the 3D view (R; Esc leaves it)', gizmoOn),
-    labelled('Rings about ', gizmoSpace),
-    element(
-      'p',
-      'Drag a ring to turn the selected key about that axis, the outer ring to turn it about the line of sight, inside the rings to turn it freely. The gizmo sits where the object is at the key’s frame. One drag is one undo step.',
-      'ml-note',
-    ),
+    labelled(' Rotate gizmo in the 3D view (R; Esc leaves it)', gizmoOn, PANEL_LABEL),
+    labelled('Rings about ', gizmoSpace, PANEL_LABEL),
+    element('p', {
+      text: 'Drag a ring to turn the selected key about that axis, the outer ring to turn it about the line of sight, inside the rings to turn it freely. The gizmo sits where the object is at the key’s frame. One drag is one undo step.',
+      className: 'ml-note',
+    }),
   );
   gizmoOn.parentElement?.prepend(gizmoOn);
   gizmoControls.hidden = gizmo === undefined;
@@ -216,25 +216,24 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     gizmo?.selectKey(next);
   };
 
-  const readout = element('p', '', 'orientation-readout');
-  readout.style.fontVariantNumeric = 'tabular-nums';
+  const readout = element('p', { className: 'orientation-readout' });
   const plotsHost = element('div');
   const plots = createOrientationPlots(plotsHost);
-  const plotHint = element('p', '', 'ml-note');
+  const plotHint = element('p', { className: 'ml-note' });
 
   body.append(
-    element('h3', 'Interpolation'),
+    element('h3', { text: 'Interpolation' }),
     controls,
-    element('h3', 'Presets'),
+    element('h3', { text: 'Presets' }),
     presets,
     presetNote,
-    element('h3', 'Keys'),
+    element('h3', { text: 'Keys' }),
     keyList,
     keyButtons,
     keyNote,
     editor.element,
     gizmoControls,
-    element('h3', 'Compare the methods'),
+    element('h3', { text: 'Compare the methods' }),
     readout,
     plotHint,
     plotsHost,
@@ -302,18 +301,20 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
         const angle = angleFrom(spec.keys[0]!.q, key.q) * DEGREES_PER_RADIAN;
         const pick = button(
           `frame ${key.frame}${i === 0 ? ' (first key)' : ` · ${angle.toFixed(1)}° from the first`}`,
+          `Select the key at frame ${key.frame}`,
           () => {
             selectedFrame = key.frame;
             render();
           },
-          `Select the key at frame ${key.frame}`,
+          PANEL_BUTTON,
         );
         pick.setAttribute('aria-pressed', String(key.frame === selectedFrame));
         item.append(pick);
         return item;
       }),
     );
-    if (spec.keys.length === 0) keyList.append(element('li', 'No keys yet.', 'ml-note'));
+    if (spec.keys.length === 0)
+      keyList.append(element('li', { text: 'No keys yet.', className: 'ml-note' }));
     deleteButton.disabled = selectedFrame === null;
     selectGizmoKey(selectedFrame === null ? null : { objectId: object.id, frame: selectedFrame });
     editor.show(spec.keys.find((k) => k.frame === selectedFrame) ?? null, scene.timeline.frames);

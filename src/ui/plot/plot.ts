@@ -38,6 +38,7 @@
  *   with the title as its name and a text summary (`aria-describedby`) of the ranges and series,
  *   or the caller's own summary (`setSummary`).
  */
+import { element } from '../dom';
 import { formatTick, formatValue, niceRange, niceTicks, type AxisRange } from './ticks';
 
 export type PlotPoint = readonly [x: number, y: number];
@@ -151,28 +152,6 @@ const HIT_RADIUS_MOUSE = 9;
 const HIT_RADIUS_TOUCH = 18;
 const HANDLE_RADIUS = 5;
 
-const STYLE_ID = 'ml-plot-style';
-const STYLE = `
-.ml-plot { margin: 0 0 0.75rem; }
-.ml-plot figcaption { font: 600 0.85rem/1.3 system-ui, sans-serif; margin: 0 0 0.2rem; }
-.ml-plot canvas { display: block; width: 100%; border-radius: 3px; }
-.ml-plot canvas:focus-visible { outline: 2px solid #1f6feb; outline-offset: 1px; }
-.ml-plot .ml-plot-legend { display: flex; flex-wrap: wrap; gap: 0.2rem 0.9rem; list-style: none;
-  margin: 0.2rem 0 0; padding: 0; font: 0.75rem/1.3 system-ui, sans-serif; }
-.ml-plot .ml-plot-legend li::before { content: ''; display: inline-block; width: 1.1em;
-  height: 0.2em; margin-right: 0.35em; vertical-align: middle; background: var(--swatch); }
-.ml-visually-hidden { position: absolute !important; width: 1px; height: 1px; overflow: hidden;
-  clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap; }
-`;
-
-function ensureStyle(): void {
-  if (document.getElementById(STYLE_ID)) return;
-  const style = document.createElement('style');
-  style.id = STYLE_ID;
-  style.textContent = STYLE;
-  document.head.append(style);
-}
-
 let plotCount = 0;
 const plotsByElement = new WeakMap<Element, Plot>();
 
@@ -188,7 +167,6 @@ const axisTitle = (axis: AxisSpec): string =>
   axis.unit ? `${axis.label} (${axis.unit})` : axis.label;
 
 export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
-  ensureStyle();
   const id = `ml-plot-${++plotCount}`;
   let title = options.title;
   let xAxis: AxisSpec = options.x;
@@ -208,21 +186,24 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
   let pending = 0;
   let disposed = false;
 
-  const figure = document.createElement('figure');
-  figure.className = 'ml-plot';
-  const caption = document.createElement('figcaption');
-  caption.id = `${id}-title`;
-  const canvas = document.createElement('canvas');
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-labelledby', caption.id);
-  canvas.setAttribute('aria-describedby', `${id}-summary`);
-  canvas.style.height = `${height}px`;
-  const legend = document.createElement('ul');
-  legend.className = 'ml-plot-legend';
-  legend.setAttribute('aria-label', 'Legend');
-  const summary = document.createElement('p');
-  summary.id = `${id}-summary`;
-  summary.className = 'ml-visually-hidden';
+  const caption = element('figcaption', { attributes: { id: `${id}-title` } });
+  const canvas = element('canvas', {
+    attributes: {
+      role: 'img',
+      'aria-labelledby': caption.id,
+      'aria-describedby': `${id}-summary`,
+    },
+  });
+  canvas.style.setProperty('--plot-height', `${height}px`);
+  const legend = element('ul', {
+    className: 'ml-plot-legend',
+    attributes: { 'aria-label': 'Legend' },
+  });
+  const summary = element('p', {
+    className: 'ml-visually-hidden',
+    attributes: { id: `${id}-summary` },
+  });
+  const figure = element('figure', { className: 'ml-plot' });
   figure.append(caption, canvas, legend, summary);
   container.append(figure);
 
@@ -273,9 +254,9 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
       ...series
         .filter((s) => s.label !== '')
         .map((s) => {
-          const item = document.createElement('li');
+          const item = element('li', { text: s.label });
+          // The series' colour (often a sim palette's) as a custom property, not a style attribute.
           item.style.setProperty('--swatch', s.color);
-          item.textContent = s.label;
           return item;
         }),
     );
@@ -563,7 +544,8 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
     if (!dragging || event.pointerId !== dragging.pointerId) {
       if (handles.length > 0) {
         const [px, py] = localPoint(event);
-        canvas.style.cursor = handleAt(px, py, HIT_RADIUS_MOUSE) ? 'grab' : '';
+        if (handleAt(px, py, HIT_RADIUS_MOUSE)) canvas.dataset.cursor = 'grab';
+        else delete canvas.dataset.cursor;
       }
       return;
     }
@@ -641,7 +623,8 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
     const interactive = handles.length > 0 || options.onDoubleClick !== undefined;
     canvas.tabIndex = interactive ? 0 : -1;
     // Touch drags move handles instead of scrolling the panel.
-    canvas.style.touchAction = handles.length > 0 ? 'none' : '';
+    if (handles.length > 0) canvas.dataset.touch = 'none';
+    else delete canvas.dataset.touch;
   };
   updateInteractivity();
 

@@ -24,18 +24,19 @@ import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
 import { parameter } from '../../core/units';
 import { distanceTimeOf, parametrizationOf } from '../../sim/build-curve';
 import { SCENE_LIMITS } from '../../sim/schema';
-import type { SceneStore } from '../../sim/store';
+import type { CommitResult, SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
 import {
   button,
   checkbox,
   element,
-  ensurePanelStyle,
   frameThrottle,
   labelled,
-  numberInput,
+  PANEL_BUTTON,
+  PANEL_LABEL,
   setInputValue,
-} from '../plot/dom';
+} from '../dom';
+import { createNumberField } from '../fields/number-field';
 import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
 import {
@@ -135,54 +136,66 @@ function sampleTimes(breakpoints: readonly number[]): number[] {
 }
 
 export function mountSpeedPanel(container: HTMLElement, context: AppContext): Panel {
-  ensurePanelStyle();
   const store = context.store;
   let selectedKey: number | null = null;
   let unit: VelocityUnit = 'path-per-frame';
   let snap = true;
 
-  const root = element('section', '', 'ml-panel ml-speed-panel');
+  const root = element('section', { className: 'ml-panel ml-speed-panel' });
   root.setAttribute('aria-label', 'Speed: the distance–time curve');
-  const heading = element('p', '', 'ml-note');
-  const empty = element('p', 'No moving object in the scene: add one to shape its speed.');
+  const heading = element('p', { className: 'ml-note' });
+  const empty = element('p', {
+    text: 'No moving object in the scene: add one to shape its speed.',
+  });
 
   // Presets.
-  const presetRow = element('div', '', 'ml-row');
+  const presetRow = element('div', { className: 'ml-row' });
   presetRow.setAttribute('role', 'group');
   presetRow.setAttribute('aria-label', 'Distance–time function');
   const presetButtons = new Map<string, HTMLButtonElement>();
   for (const preset of SPEED_PRESETS) {
-    const node = button(preset.name, () => applyPreset(preset), preset.description);
+    const node = button(preset.name, preset.description, () => applyPreset(preset), PANEL_BUTTON);
     node.dataset.preset = preset.id;
     presetButtons.set(preset.id, node);
     presetRow.append(node);
   }
   const asKeysButton = button(
     'Edit as keys',
+    'Turn the current function into keys ⟨t, s, v⟩ you can drag',
     () => {
       const spec = currentSpec();
       if (spec && spec.kind !== 'keys') commit(asKeys(spec));
     },
-    'Turn the current function into keys ⟨t, s, v⟩ you can drag',
+    PANEL_BUTTON,
   );
   asKeysButton.dataset.preset = 'as-keys';
   presetRow.append(asKeysButton);
 
   // Split times (sine-cruise, parabolic).
-  const splitRow = element('div', '', 'ml-row');
-  const t1Input = numberInput(1, (value) => setSplit('t1', value), { min: 0 });
-  const t2Input = numberInput(1, (value) => setSplit('t2', value), { min: 0 });
-  t1Input.dataset.field = 't1';
-  t2Input.dataset.field = 't2';
-  splitRow.append(labelled('t₁ (frame)', t1Input), labelled('t₂ (frame)', t2Input));
+  const splitRow = element('div', { className: 'ml-row' });
+  const t1Field = createNumberField({
+    label: 't₁ (frame)',
+    quantity: 't₁',
+    field: 't1',
+    min: 0,
+    apply: (value) => setSplit('t1', value),
+  });
+  const t2Field = createNumberField({
+    label: 't₂ (frame)',
+    quantity: 't₂',
+    field: 't2',
+    min: 0,
+    apply: (value) => setSplit('t2', value),
+  });
+  splitRow.append(t1Field.element, t2Field.element);
 
   // CSS import / export.
-  const cssRow = element('div', '', 'ml-row');
+  const cssRow = element('div', { className: 'ml-row' });
   const cssText = element('input');
   cssText.type = 'text';
   cssText.spellcheck = false;
   cssText.dataset.field = 'css';
-  const cssError = element('p', '', 'ml-error');
+  const cssError = element('p', { className: 'ml-error' });
   cssError.setAttribute('role', 'alert');
   const importCss = () => {
     const parsed = parseCssEasing(cssText.value.trim().replace(/;$/, ''));
@@ -203,13 +216,22 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
   cssText.addEventListener('keydown', (event) => {
     if (event.key === 'Enter') importCss();
   });
-  const copyCss = button('Copy CSS', () => {
-    void navigator.clipboard
-      ?.writeText(cssText.value)
-      .then(() => context.notify(`Copied ${cssText.value}`))
-      .catch(() => context.notify('Could not copy: select the text and copy it', 'error'));
-  });
-  cssRow.append(labelled('CSS', cssText), button('Import', importCss), copyCss);
+  const copyCss = button(
+    'Copy CSS',
+    '',
+    () => {
+      void navigator.clipboard
+        ?.writeText(cssText.value)
+        .then(() => context.notify(`Copied ${cssText.value}`))
+        .catch(() => context.notify('Could not copy: select the text and copy it', 'error'));
+    },
+    PANEL_BUTTON,
+  );
+  cssRow.append(
+    labelled('CSS', cssText, PANEL_LABEL),
+    button('Import', '', importCss, PANEL_BUTTON),
+    copyCss,
+  );
 
   // The editor.
   const editorHost = element('div');
@@ -235,7 +257,7 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
   });
 
   // Key tools.
-  const toolRow = element('div', '', 'ml-row');
+  const toolRow = element('div', { className: 'ml-row' });
   const snapBox = checkbox((checked) => {
     snap = checked;
   });
@@ -244,64 +266,83 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     const spec = currentSpec();
     if (spec?.kind === 'keys') commit({ ...spec, monotone: checked });
   });
-  const deleteButton = button('Delete key', () => removeSelectedKey(), 'Delete the selected key');
+  const deleteButton = button(
+    'Delete key',
+    'Delete the selected key',
+    () => removeSelectedKey(),
+    PANEL_BUTTON,
+  );
   const autoButton = button(
     'Auto tangent',
+    'Let the curve choose the velocity at the selected key',
     () => {
       const spec = currentSpec();
       if (spec?.kind !== 'keys' || selectedKey === null) return;
       commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, null) });
     },
-    'Let the curve choose the velocity at the selected key',
+    PANEL_BUTTON,
   );
   const pinButton = button(
     'Pin here',
-    () => pinHere(),
     'Add a key at the current frame at the object’s current distance',
+    () => pinHere(),
+    PANEL_BUTTON,
   );
   toolRow.append(
-    labelled('Snap to frames', snapBox),
-    labelled('Keep monotone', monotoneBox),
+    labelled('Snap to frames', snapBox, PANEL_LABEL),
+    labelled('Keep monotone', monotoneBox, PANEL_LABEL),
     deleteButton,
     autoButton,
     pinButton,
   );
 
   // Numeric entry of the selected key.
-  const keyRow = element('div', '', 'ml-row');
+  const keyRow = element('div', { className: 'ml-row' });
   const keyLabel = element('span');
-  const keyFrame = numberInput(1, (value) => editSelectedKey({ frame: value }), { min: 0 });
-  const keyDistance = numberInput(0.01, (value) => editSelectedKey({ s: value }), {
+  const keyFrame = createNumberField({
+    label: 'frame',
+    quantity: 'Key frame',
+    field: 'key-frame',
+    min: 0,
+    apply: (value) => editSelectedKey({ frame: value }),
+  });
+  const keyDistance = createNumberField({
+    label: 's',
+    quantity: 'Key s',
+    field: 'key-s',
     min: 0,
     max: 1,
+    apply: (value) => editSelectedKey({ s: value }),
   });
-  const keyVelocity = numberInput(0.1, (value) => editSelectedKey({ v: value }));
-  keyFrame.dataset.field = 'key-frame';
-  keyDistance.dataset.field = 'key-s';
-  keyVelocity.dataset.field = 'key-v';
-  keyRow.append(
-    keyLabel,
-    labelled('frame', keyFrame),
-    labelled('s', keyDistance),
-    labelled('v (path / timeline)', keyVelocity),
-  );
+  const keyVelocity = createNumberField({
+    label: 'v (path / timeline)',
+    quantity: 'Key v',
+    field: 'key-v',
+    apply: (value) => editSelectedKey({ v: value }),
+  });
+  keyRow.append(keyLabel, keyFrame.element, keyDistance.element, keyVelocity.element);
 
   // Warning and fix.
-  const warning = element('div', '', 'ml-warning');
+  const warning = element('div', { className: 'ml-warning' });
   warning.setAttribute('role', 'status');
   warning.setAttribute('aria-live', 'polite');
   const warningText = element('span');
-  const fixButton = button('Make monotone', () => {
-    const spec = currentSpec();
-    if (spec?.kind === 'keys') commit(makeMonotone(spec));
-  });
+  const fixButton = button(
+    'Make monotone',
+    '',
+    () => {
+      const spec = currentSpec();
+      if (spec?.kind === 'keys') commit(makeMonotone(spec));
+    },
+    PANEL_BUTTON,
+  );
   fixButton.title = 'Fritsch–Carlson: shrink the tangents so the curve never goes back';
 
   // Linked plots.
-  const unitRow = element('div', '', 'ml-row');
+  const unitRow = element('div', { className: 'ml-row' });
   const unitSelect = element('select');
   for (const [value, labels] of Object.entries(UNIT_LABELS)) {
-    const option = element('option', `${labels.v}, ${labels.a}`);
+    const option = element('option', { text: `${labels.v}, ${labels.a}` });
     option.value = value;
     unitSelect.append(option);
   }
@@ -319,8 +360,8 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
   });
   trailBox.dataset.field = 'trail';
   unitRow.append(
-    labelled('Units', unitSelect),
-    labelled('Motion trail (a dot per frame)', trailBox),
+    labelled('Units', unitSelect, PANEL_LABEL),
+    labelled('Motion trail (a dot per frame)', trailBox, PANEL_LABEL),
   );
   const linkedHost = element('div');
   const velocityPlot = createPlot(linkedHost, {
@@ -335,13 +376,13 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     y: { label: 'a', unit: UNIT_LABELS[unit].a },
     height: 150,
   });
-  const help = element(
-    'p',
-    'Drag keys and tangent handles; double-click adds a key; Delete removes the selected one. ' +
+  const help = element('p', {
+    text:
+      'Drag keys and tangent handles; double-click adds a key; Delete removes the selected one. ' +
       'With the editor focused, the arrow keys move the selected handle and N / P pick the next ' +
       'or previous one.',
-    'ml-note',
-  );
+    className: 'ml-note',
+  });
 
   root.append(
     heading,
@@ -370,10 +411,10 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     return store.scene.timeline.frames;
   }
 
-  function commit(spec: SpeedSpec, coalesce?: string): void {
+  function commit(spec: SpeedSpec, coalesce?: string): CommitResult | undefined {
     const object = editedObject(store.scene, context);
-    if (!object) return;
-    store.update((scene) => withSpeed(scene, object.id, spec), coalesce ? { coalesce } : {});
+    if (!object) return undefined;
+    return store.update((scene) => withSpeed(scene, object.id, spec), coalesce ? { coalesce } : {});
   }
 
   function applyPreset(preset: SpeedPreset): void {
@@ -411,13 +452,13 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     );
   }
 
-  function setSplit(which: 't1' | 't2', frame: number): void {
+  function setSplit(which: 't1' | 't2', frame: number): CommitResult | undefined {
     const spec = currentSpec();
-    if (spec?.kind !== 'sine-cruise' && spec?.kind !== 'parabolic') return;
+    if (spec?.kind !== 'sine-cruise' && spec?.kind !== 'parabolic') return undefined;
     const t = Math.min(1, Math.max(0, (snap ? Math.round(frame) : frame) / frames()));
     const t1 = which === 't1' ? Math.min(t, spec.t2) : spec.t1;
     const t2 = which === 't2' ? Math.max(t, spec.t1) : spec.t2;
-    commit({ ...spec, t1, t2 });
+    return commit({ ...spec, t1, t2 });
   }
 
   function dragHandle(event: HandleDragEvent): void {
@@ -497,19 +538,22 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     commit({ ...spec, keys });
   }
 
-  function editSelectedKey(change: { frame?: number; s?: number; v?: number }): void {
+  function editSelectedKey(change: {
+    frame?: number;
+    s?: number;
+    v?: number;
+  }): CommitResult | undefined {
     const spec = currentSpec();
-    if (spec?.kind !== 'keys' || selectedKey === null) return;
+    if (spec?.kind !== 'keys' || selectedKey === null) return undefined;
     const key = spec.keys[selectedKey];
-    if (!key) return;
+    if (!key) return undefined;
     const F = frames();
     if (change.v !== undefined) {
-      commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, change.v) });
-      return;
+      return commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, change.v) });
     }
     const t = change.frame !== undefined ? change.frame / F : key.t;
     const s = change.s !== undefined ? change.s : key.s;
-    commit({ ...spec, keys: moveKey(spec.keys, selectedKey, t, s, F, snap) });
+    return commit({ ...spec, keys: moveKey(spec.keys, selectedKey, t, s, F, snap) });
   }
 
   function pinHere(): void {
@@ -558,9 +602,11 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     asKeysButton.disabled = spec.kind === 'keys';
     splitRow.hidden = !(spec.kind === 'sine-cruise' || spec.kind === 'parabolic');
     if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
-      t1Input.max = t2Input.max = String(F);
-      setInputValue(t1Input, formatValue(spec.t1 * F, 6).replace('−', '-'));
-      setInputValue(t2Input, formatValue(spec.t2 * F, 6).replace('−', '-'));
+      // t₁ ≤ t₂: each split time is bounded by the other, and both by the timeline.
+      t1Field.setLimits({ min: 0, max: spec.t2 * F, maxReason: 't₂' });
+      t2Field.setLimits({ min: spec.t1 * F, minReason: 't₁', max: F, maxReason: 'the last frame' });
+      t1Field.show(spec.t1 * F);
+      t2Field.show(spec.t2 * F);
     }
     cssRow.hidden = spec.kind !== 'css';
     if (spec.kind === 'css') {
@@ -579,7 +625,9 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     try {
       ease = distanceTimeOf(spec);
     } catch (error) {
-      warning.replaceChildren(element('span', `This speed cannot be evaluated: ${String(error)}`));
+      warning.replaceChildren(
+        element('span', { text: `This speed cannot be evaluated: ${String(error)}` }),
+      );
       return;
     }
     drawEditor(spec, ease, F);
@@ -711,18 +759,18 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     keyRow.hidden = spec.kind !== 'keys';
     if (spec.kind !== 'keys') return;
     const key: SpeedKey | undefined = selectedKey === null ? undefined : spec.keys[selectedKey];
-    for (const input of [keyFrame, keyDistance, keyVelocity]) input.disabled = key === undefined;
+    for (const field of [keyFrame, keyDistance, keyVelocity]) field.setDisabled(key === undefined);
     if (!key) {
       keyLabel.textContent = `${spec.keys.length} keys; select one to edit it:`;
       return;
     }
     keyLabel.textContent = `Key ${selectedKey! + 1} of ${spec.keys.length}:`;
-    keyFrame.max = String(F);
-    setInputValue(keyFrame, String(Math.round(key.t * F * 1e6) / 1e6));
-    setInputValue(keyDistance, String(Math.round(key.s * 1e6) / 1e6));
+    keyFrame.setLimits({ min: 0, max: F, maxReason: 'the last frame' });
+    keyFrame.show(Math.round(key.t * F * 1e6) / 1e6);
+    keyDistance.show(Math.round(key.s * 1e6) / 1e6);
     const velocities = resolvedVelocities(spec);
-    setInputValue(keyVelocity, String(Math.round((velocities[selectedKey!] ?? 0) * 1e6) / 1e6));
-    keyVelocity.placeholder = key.v === null ? 'auto' : '';
+    keyVelocity.show(Math.round((velocities[selectedKey!] ?? 0) * 1e6) / 1e6);
+    keyVelocity.setPlaceholder(key.v === null ? 'auto' : '');
   }
 
   function drawWarning(spec: SpeedSpec, F: number): void {
