@@ -19,7 +19,7 @@
 import { decodeBase64Url, encodeBase64Url } from './base64url';
 import { compact } from './compact';
 import { crc32 } from './crc32';
-import { nestsDeeperThan, toJsonText } from './json-text';
+import { checkJsonShape, toJsonText, type JsonShapeProblem } from './json-text';
 import { SCENE_LIMITS } from './limits';
 import { readScene, VERSION_FORMATS } from './migrate';
 import { SCENE_VERSION, type Scene } from './scene';
@@ -264,7 +264,8 @@ async function decode(text: string): Promise<DecodeResult> {
   let value: unknown;
   try {
     sceneText = new TextDecoder('utf-8', { fatal: true }).decode(inflated.bytes);
-    if (nestsDeeperThan(sceneText, SCENE_LIMITS.nestingDepth)) return tooDeep();
+    const shape = checkJsonShape(sceneText, SCENE_LIMITS.nestingDepth, SCENE_LIMITS.listItems);
+    if (shape !== null) return shapeRefusal(shape);
     value = JSON.parse(sceneText);
   } catch (error) {
     return sceneError(
@@ -283,10 +284,18 @@ function cutOff(missing: string): string {
   );
 }
 
-/** Scene text nested deeper than any scene: refused before JSON.parse recurses into it. */
-export const tooDeep = (): { readonly ok: false; readonly error: SceneError } =>
+/**
+ * Scene text nested deeper, or with a longer list, than any scene: refused before JSON.parse
+ * recurses into it or builds its items.
+ */
+export const shapeRefusal = (
+  problem: JsonShapeProblem,
+): { readonly ok: false; readonly error: SceneError } =>
   sceneError(
     'invalid',
-    `The scene is not valid: it nests lists and objects more than ${SCENE_LIMITS.nestingDepth} ` +
-      'levels deep (a Motion Lab scene needs 7).',
+    problem === 'too-deep'
+      ? `The scene is not valid: it nests lists and objects more than ` +
+          `${SCENE_LIMITS.nestingDepth} levels deep (a Motion Lab scene needs 7).`
+      : `The scene is not valid: it has a list of more than ${SCENE_LIMITS.listItems} items ` +
+          `(the longest list a scene may have, its fit samples).`,
   );

@@ -51,16 +51,27 @@ function write(value: unknown, parts: string[]): void {
   }
 }
 
+/** What a JSON text's shape breaks, found before parsing it (see `checkJsonShape`). */
+export type JsonShapeProblem = 'too-deep' | 'too-many-items';
+
 /**
- * Whether JSON text nests lists and objects deeper than `maxDepth`, by one linear scan that
- * skips strings (and the escapes in them). Run before `JSON.parse`, which recurses once per
- * level: 1 MB of '[' took 146 ms to refuse after parsing, and this scan refuses it at the
- * 17th character. Invalid JSON is not this function's business: it only counts brackets, so
- * text it passes may still fail to parse.
+ * Whether JSON text nests lists and objects deeper than `maxDepth`, or has a list of more than
+ * `maxItems` items, by one linear scan that skips strings (and the escapes in them). Run before
+ * `JSON.parse`, which recurses once per level and builds every item: 1 MB of '[' took 146 ms to
+ * refuse after parsing and 130,000 points 195 ms; the scan stops at the 17th '[' or the
+ * (maxItems + 1)th item. Invalid JSON is not this function's business: it only counts brackets
+ * and commas, so text it passes may still fail to parse.
  */
-export function nestsDeeperThan(text: string, maxDepth: number): boolean {
+export function checkJsonShape(
+  text: string,
+  maxDepth: number,
+  maxItems = Infinity,
+): JsonShapeProblem | null {
   let depth = 0;
   let inString = false;
+  // Per open level: is it a list, and how many commas it has had.
+  const isList: boolean[] = [];
+  const commas: number[] = [];
   for (let i = 0; i < text.length; i++) {
     const code = text.charCodeAt(i);
     if (inString) {
@@ -70,14 +81,24 @@ export function nestsDeeperThan(text: string, maxDepth: number): boolean {
       inString = true;
     } else if (code === OPEN_BRACKET || code === OPEN_BRACE) {
       depth++;
-      if (depth > maxDepth) return true;
+      if (depth > maxDepth) return 'too-deep';
+      isList[depth] = code === OPEN_BRACKET;
+      commas[depth] = 0;
     } else if (code === CLOSE_BRACKET || code === CLOSE_BRACE) {
       depth--;
+    } else if (code === COMMA && depth > 0 && isList[depth] === true) {
+      // n commas separate n + 1 items.
+      if (++commas[depth]! >= maxItems) return 'too-many-items';
     }
   }
-  return false;
+  return null;
 }
 
+/** Whether JSON text nests lists and objects deeper than `maxDepth` (`checkJsonShape`). */
+export const nestsDeeperThan = (text: string, maxDepth: number): boolean =>
+  checkJsonShape(text, maxDepth) === 'too-deep';
+
+const COMMA = 0x2c;
 const QUOTE = 0x22;
 const BACKSLASH = 0x5c;
 const OPEN_BRACKET = 0x5b;

@@ -82,6 +82,11 @@ export const SCENE_LIMITS = {
    * linear pre-scan refuses 1 MB of '[' before JSON.parse recurses into it.
    */
   nestingDepth: 16,
+  /**
+   * Items of any one list in scene text, checked by the same pre-scan: the longest list a scene
+   * may hold is the fit's samples (2,000); a longer one is refused before JSON.parse builds it.
+   */
+  listItems: 2000,
 } as const;
 
 export type SceneLimits = typeof SCENE_LIMITS;

@@ -6,8 +6,8 @@
  * falls back to the default scene with a message.
  */
 import { defaultScene } from './default-scene';
-import { tooDeep } from './codec';
-import { nestsDeeperThan, toJsonText } from './json-text';
+import { shapeRefusal } from './codec';
+import { checkJsonShape, toJsonText } from './json-text';
 import { SCENE_LIMITS } from './limits';
 import { readScene } from './migrate';
 import type { Scene } from './scene';
@@ -76,8 +76,9 @@ export function loadLastGoodScene(storage: SceneStorage, key = LAST_GOOD_SCENE_K
     };
     return fallback(error, `${error.message} Opened the default scene.`);
   }
-  if (nestsDeeperThan(text, SCENE_LIMITS.nestingDepth)) {
-    const error = tooDeep().error;
+  const shape = checkJsonShape(text, SCENE_LIMITS.nestingDepth, SCENE_LIMITS.listItems);
+  if (shape !== null) {
+    const error = shapeRefusal(shape).error;
     return fallback(
       error,
       `The saved scene could not be opened: ${error.message} Opened the default scene.`,

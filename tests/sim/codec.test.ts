@@ -220,16 +220,30 @@ describe('decodeScene on broken links', () => {
     );
   });
 
-  it('130,000 points and 27,000 curves: invalid, naming the cap (counted before any item)', async () => {
+  it('130,000 points: invalid, refused by the pre-scan (a list over 2,000 items) before JSON.parse', async () => {
     const base = defaultScene();
-    const points = Array(130_000).fill(0);
     await expectError(
-      await linkOf({ ...base, curves: [{ ...base.curves[0]!, points }] }),
+      await linkOf({ ...base, curves: [{ ...base.curves[0]!, points: Array(130_000).fill(0) }] }),
+      'invalid',
+      /has a list of more than 2000 items/,
+    );
+    // Under the pre-scan's bound, the count check names the list and its cap.
+    await expectError(
+      await linkOf({ ...base, curves: [{ ...base.curves[0]!, points: Array(1500).fill(0) }] }),
       'invalid',
       'curves[0].points must have at most 1000 points',
     );
+  });
+
+  it('27,000 and 100 curves: refused before any item is validated', async () => {
+    const base = defaultScene();
     await expectError(
       await linkOf({ ...base, curves: Array(27_000).fill(0) }),
+      'invalid',
+      /has a list of more than 2000 items/,
+    );
+    await expectError(
+      await linkOf({ ...base, curves: Array(100).fill(0) }),
       'invalid',
       'curves must have at most 32 curves',
     );

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { nestsDeeperThan, toJsonText } from '../../src/sim/json-text';
+import { checkJsonShape, nestsDeeperThan, toJsonText } from '../../src/sim/json-text';
 
 describe('toJsonText', () => {
   it('writes what JSON.stringify writes, except −0', () => {
@@ -64,5 +64,34 @@ describe('nestsDeeperThan', () => {
     expect(nestsDeeperThan('['.repeat(1_000_000), 16)).toBe(true);
     expect(nestsDeeperThan('['.repeat(16) + ']'.repeat(16), 16)).toBe(false);
     expect(nestsDeeperThan('['.repeat(17) + ']'.repeat(17), 16)).toBe(true);
+  });
+});
+
+describe('checkJsonShape', () => {
+  it('counts the items of every list (commas at its own level, not in strings or nested lists)', () => {
+    expect(checkJsonShape('[1,2,3]', 16, 3)).toBe(null);
+    expect(checkJsonShape('[1,2,3,4]', 16, 3)).toBe('too-many-items');
+    expect(checkJsonShape('[[1,2,3],[1,2,3],[1,2,3]]', 16, 3)).toBe(null);
+    expect(checkJsonShape('["a,b,c,d,e"]', 16, 3)).toBe(null);
+    // Commas between object fields are not list items.
+    expect(checkJsonShape('{"a":1,"b":2,"c":3,"d":4}', 16, 3)).toBe(null);
+    expect(checkJsonShape('{"a":[1,2],"b":[1,2,3,4]}', 16, 3)).toBe('too-many-items');
+    expect(checkJsonShape('['.repeat(20), 16, 3)).toBe('too-deep');
+  });
+
+  it('agrees with the longest list of random JSON values', () => {
+    const longest = (value: unknown): number =>
+      typeof value === 'object' && value !== null
+        ? Math.max(Array.isArray(value) ? value.length : 0, ...Object.values(value).map(longest))
+        : 0;
+    fc.assert(
+      fc.property(fc.jsonValue({ maxDepth: 4 }), (value) => {
+        const text = JSON.stringify(value);
+        const n = longest(value);
+        expect(checkJsonShape(text, 16, Math.max(1, n))).toBe(null);
+        if (n > 1) expect(checkJsonShape(text, 16, n - 1)).toBe('too-many-items');
+      }),
+      { seed: 21, numRuns: 500 },
+    );
   });
 });
