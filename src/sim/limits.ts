@@ -6,9 +6,9 @@
  *
  * The caps are a work budget: every valid scene must open with its first frame within 3 s on a
  * 2-core machine with software WebGL, and no main-thread task after it may take over 200 ms
- * (issue 13). The costs quoted were measured with `npm run bench -- limits` (bench/limits.ts,
- * Node 20 on this machine; the same code runs in Chromium at about the same speed); the
- * end-to-end figures of the largest scene each cap allows are in bench/results/limits.json.
+ * (issue 13). The costs quoted were measured in Node 20 on this machine while it was idle
+ * (`npm run bench -- limits` repeats them: bench/limits.ts); the end-to-end figures of the
+ * largest scene each cap allows, in Chromium, are in bench/results/limits.json.
  */
 
 export const SCENE_LIMITS = {
@@ -21,17 +21,17 @@ export const SCENE_LIMITS = {
   pointsPerCurve: 1000,
   /**
    * Points of all curves together. 32 curves of 1,000 points took 9.5–14.9 s to a first frame
-   * (one 5–8.8 s task); the first frame builds every curve (~80 ms per 1,000 Catmull–Rom points
-   * in Node, about twice that with the line geometry in Chromium), so 4,000 points keep it near
-   * 1 s above the empty page's ~1.5 s.
+   * (one 5–8.8 s task, issue 13); the first frame builds every curve, ~70–80 ms of arc-length
+   * table and line per 1,000 Catmull–Rom points in Node, so 4,000 points in all keep the curve
+   * work near 0.3 s on top of the empty page (bench/results/limits.json has the browser figures).
    */
   totalPoints: 4000,
   /**
    * Control points of a curve drawn as one Bézier (mode 'single', degree = points − 1). De
    * Casteljau costs O(n²) per point and the line takes 48 samples per segment, so drawing costs
-   * O(n³): degree 40 measured 12 ms (line) + 2 ms (arc length), degree 80 already 95 ms, degree
-   * 999 froze the tab (8.2 s for its arc length alone). 41 points (degree 40) keeps a drag at
-   * ≥ 60 edits per second; above it the curve must be piecewise cubic (`canBeSingleBezier`).
+   * O(n³): in Node on an idle machine degree 40 measured 12 ms (line) + 2 ms (arc length),
+   * degree 80 already 95 ms, and degree 999 froze the tab (8.2 s for its arc length alone). 41 points
+   * (degree 40, ~14 ms per edit) keep a drag at about 70 edits per second; above it the curve must be piecewise cubic (`canBeSingleBezier`).
    */
   singleBezierPoints: 41,
   objects: 128,
@@ -39,8 +39,9 @@ export const SCENE_LIMITS = {
   orientationKeys: 1000,
   /**
    * Speed and orientation keys of all objects together. 128 objects × 60 keys with trails
-   * started in 3.8 s with a 2.3 s task; 4,000 keys in all bounds the per-frame key searches and
-   * the trail evaluation (every object at every frame) to the measured budget.
+   * started in 3.8 s with a 2.3 s task and ran at ~1.3 fps (issue 13; the sim part 0.5 s in
+   * Node). Half of that (128 × 31) is the largest scene allowed; its figures are in
+   * bench/results/limits.json.
    */
   totalKeys: 4000,
   fitSamples: 2000,
