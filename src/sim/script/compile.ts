@@ -476,14 +476,15 @@ function easeOf(follow: FollowRun, phase: Run | null, budget: Budget): CompiledE
         phase.statement.to,
       );
     }
-    if (follow.run.effect.ease) {
+    const own = follow.run.effect.ease;
+    if (own && own.kind !== 'sine' && own.kind !== 'linear') {
       throw new ScriptError(
-        'a follow with accelerate … decelerate takes no ease of its own',
+        'with accelerate … decelerate a follow takes ease sine (sine-cruise) or linear (parabolic), no other',
         where.from,
         where.to,
       );
     }
-    if (effect.smooth) {
+    if (effect.smooth || own?.kind === 'sine') {
       return {
         function: easeSineCruise(t1, t2),
         exact: { kind: 'sine-cruise', t1, t2 },

@@ -81,6 +81,24 @@ describe('compileScript: follow and speed', () => {
     expect(speed.position(45 / 120)).toBeCloseTo(0.5, 6);
   });
 
+  it('reads the brief’s storyboard: ease sine with accelerate / cruise / decelerate is the sine-cruise ease', () => {
+    const result = compileScript(
+      'actor Ball is object "Ball"\nBall {\n follow curve 1 from 0 to 120 ease sine\n accelerate until 20, cruise, decelerate from 60 }',
+      twoObjectScene(),
+    );
+    expect(ball(result).speed).toEqual({ kind: 'sine-cruise', t1: 20 / 120, t2: 60 / 120 });
+  });
+
+  it('takes lerp both as a method keyword and as a function of animated numbers', () => {
+    const result = ok(
+      compileScript(
+        'actor Ball is object "Ball"\nBall: follow curve 1 from 0 to 120 ease = lerp(0, 1, t)\nBall: turn to (0, lerp(0, 90, 1), 0) by 130 lerp',
+        twoObjectScene(),
+      ),
+    );
+    expect(ball(result).orientation.method).toBe('lerp');
+  });
+
   it('takes an ease written as a formula, with exact velocities from the formula', () => {
     const result = ok(
       compileScript(
