@@ -24,11 +24,17 @@ import type { AppContext } from '../ui/context';
 import { element } from '../ui/dom';
 import { EditorState } from '../ui/editor-state';
 import { createNotices, type Notices } from '../ui/notices';
-import { activeCurveId, deletePoint, insertAfter, removeCurve } from '../sim/curves/edits';
+import {
+  activeCurveId,
+  addCurve,
+  deletePoint,
+  insertAfter,
+  removeCurve,
+} from '../sim/curves/edits';
 import { setTimeline, setView } from '../sim/edits';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { mountToolbar } from '../ui/toolbar';
-import { addCurve, attachEditor } from './editor';
+import { attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
 import { startSharing, type Sharing } from './sharing';

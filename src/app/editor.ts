@@ -14,9 +14,6 @@
  */
 import { Plane, Vector2 } from 'three';
 import type { Vec3 } from '../core/vector';
-import { createCurveSpec, createObject } from '../sim/default-scene';
-import { SCENE_LIMITS } from '../sim/schema';
-import type { Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
 import { tangentHandlesOf } from '../scene/curves/curve-layer';
 import type { Viewport } from '../scene/viewport';
@@ -27,7 +24,7 @@ import {
   workPlaneThrough,
 } from '../scene/curves/work-plane';
 import type { EditorState } from '../ui/editor-state';
-import { activeCurveId, appendPoint, movePoint, setTangent } from '../sim/curves/edits';
+import { addPoint, movePoint, setTangent } from '../sim/curves/edits';
 
 /** A press that moves less than this (CSS pixels) is a click, not an orbit or a drag. */
 const CLICK_SLOP_PIXELS = 5;
@@ -51,47 +48,6 @@ interface Drag {
   readonly offset: Vec3;
   readonly key: string;
   moved: boolean;
-}
-
-/** Adds a point to the active curve, creating a curve (and an object to ride it) if none exists. */
-export function addPoint(
-  scene: Scene,
-  selectedCurveId: string | null,
-  point: Vec3,
-): { scene: Scene; curveId: string; index: number } | null {
-  const curveId = activeCurveId(scene, selectedCurveId);
-  if (curveId === null) {
-    const curve = createCurveSpec({ points: [point] }, []);
-    const objects = scene.objects.length > 0 ? scene.objects : [createObject(curve.id)];
-    return { scene: { ...scene, curves: [curve], objects }, curveId: curve.id, index: 0 };
-  }
-  const curve = scene.curves.find((c) => c.id === curveId)!;
-  if (curve.points.length >= SCENE_LIMITS.pointsPerCurve) return null;
-  return { scene: appendPoint(scene, curveId, point), curveId, index: curve.points.length };
-}
-
-/**
- * A new empty curve (the default family) with an object of its own to ride it, so what the user
- * draws next is animated at once. Null when the scene already holds the most curves or objects.
- */
-export function addCurve(scene: Scene): { scene: Scene; curveId: string } | null {
-  if (scene.curves.length >= SCENE_LIMITS.curves) return null;
-  const curve = createCurveSpec(
-    {},
-    scene.curves.map((c) => c.id),
-  );
-  const objects =
-    scene.objects.length < SCENE_LIMITS.objects
-      ? [
-          ...scene.objects,
-          createObject(
-            curve.id,
-            {},
-            scene.objects.map((o) => o.id),
-          ),
-        ]
-      : scene.objects;
-  return { scene: { ...scene, curves: [...scene.curves, curve], objects }, curveId: curve.id };
 }
 
 export function attachEditor(

@@ -7,6 +7,8 @@
 import { catmullRomTangents } from '../../core/curves/catmull-rom';
 import { hermiteTangentsOf } from '../../core/curves/spline';
 import type { Vec3 } from '../../core/vector';
+import { createCurveSpec, createObject } from '../default-scene';
+import { SCENE_LIMITS } from '../schema';
 import type { BezierMode, CatmullRomParametrization, CurveSpec, CurveType, Scene } from '../scene';
 
 /** The curve families as the toolbar offers them: a type plus the option that picks a variant. */
@@ -230,4 +232,45 @@ export function activeCurveId(scene: Scene, selectedCurveId: string | null): str
     return selectedCurveId;
   }
   return scene.curves[0]?.id ?? null;
+}
+
+/** Adds a point to the active curve, creating a curve (and an object to ride it) if none exists. */
+export function addPoint(
+  scene: Scene,
+  selectedCurveId: string | null,
+  point: Vec3,
+): { scene: Scene; curveId: string; index: number } | null {
+  const curveId = activeCurveId(scene, selectedCurveId);
+  if (curveId === null) {
+    const curve = createCurveSpec({ points: [point] }, []);
+    const objects = scene.objects.length > 0 ? scene.objects : [createObject(curve.id)];
+    return { scene: { ...scene, curves: [curve], objects }, curveId: curve.id, index: 0 };
+  }
+  const curve = scene.curves.find((c) => c.id === curveId)!;
+  if (curve.points.length >= SCENE_LIMITS.pointsPerCurve) return null;
+  return { scene: appendPoint(scene, curveId, point), curveId, index: curve.points.length };
+}
+
+/**
+ * A new empty curve (the default family) with an object of its own to ride it, so what the user
+ * draws next is animated at once. Null when the scene already holds the most curves or objects.
+ */
+export function addCurve(scene: Scene): { scene: Scene; curveId: string } | null {
+  if (scene.curves.length >= SCENE_LIMITS.curves) return null;
+  const curve = createCurveSpec(
+    {},
+    scene.curves.map((c) => c.id),
+  );
+  const objects =
+    scene.objects.length < SCENE_LIMITS.objects
+      ? [
+          ...scene.objects,
+          createObject(
+            curve.id,
+            {},
+            scene.objects.map((o) => o.id),
+          ),
+        ]
+      : scene.objects;
+  return { scene: { ...scene, curves: [...scene.curves, curve], objects }, curveId: curve.id };
 }

@@ -27,6 +27,16 @@ export function withSpeed(scene: Scene, objectId: string, speed: SpeedSpec): Sce
   };
 }
 
+/** Show or hide the motion trail of one object (the trail shows the spacing of its speed). */
+export function setTrail(scene: Scene, objectId: string, trail: boolean): Scene {
+  const object = scene.objects.find((o) => o.id === objectId);
+  if (object === undefined || object.trail === trail) return scene;
+  return {
+    ...scene,
+    objects: scene.objects.map((o) => (o.id === objectId ? { ...o, trail } : o)),
+  };
+}
+
 /**
  * Keys that reproduce a speed function: for a keyed spec its own keys; otherwise exact samples
  * ⟨t, s(t), v(t)⟩ at the function's breakpoints (and the middle, when there is no inner

@@ -2,8 +2,8 @@
 // when nothing changes, which the store ignores), and leaves what it does not touch shared.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaultScene } from '../../../src/sim/default-scene';
-import { validateScene } from '../../../src/sim/schema';
+import { createScene, defaultScene } from '../../../src/sim/default-scene';
+import { SCENE_LIMITS, validateScene } from '../../../src/sim/schema';
 import type { Scene } from '../../../src/sim/scene';
 import { catmullRomTangents } from '../../../src/core/curves/catmull-rom';
 import type { Vec3 } from '../../../src/core/vector';
@@ -11,6 +11,8 @@ import { curveOf } from '../../../src/sim/build-curve';
 import { decodeScene, encodeScene } from '../../../src/sim/codec';
 import {
   activeCurveId,
+  addCurve,
+  addPoint,
   appendPoint,
   CURVE_VARIANTS,
   deletePoint,
@@ -301,5 +303,47 @@ describe('Hermite tangent edits', () => {
       }),
       { numRuns: 200 },
     );
+  });
+});
+
+describe('drawing new points and curves', () => {
+  it('adds a point to the active curve, or a first curve with an object to ride it', () => {
+    const added = addPoint(scene, null, [9, 0, 9])!;
+    expect(added.curveId).toBe(id);
+    expect(added.index).toBe(points.length);
+    expect(added.scene.curves[0]!.points.at(-1)).toEqual([9, 0, 9]);
+    const empty = createScene({ curves: [], objects: [] });
+    const first = addPoint(empty, null, [1, 2, 3])!;
+    expect(first.index).toBe(0);
+    expect(first.scene.curves).toHaveLength(1);
+    expect(first.scene.curves[0]!.points).toEqual([[1, 2, 3]]);
+    expect(first.scene.objects.map((o) => o.curveId)).toEqual([first.curveId]);
+    expect(validateScene(first.scene).ok).toBe(true);
+  });
+
+  it('refuses a point beyond the per-curve limit, and a curve beyond the curve limit', () => {
+    const full = Array.from({ length: SCENE_LIMITS.pointsPerCurve }, (_, i) => [i, 0, 0] as Vec3);
+    const crowded: Scene = {
+      ...scene,
+      curves: [{ ...scene.curves[0]!, points: full, tangents: [] }],
+    };
+    expect(addPoint(crowded, id, [0, 1, 0])).toBeNull();
+    const many: Scene = {
+      ...scene,
+      curves: Array.from({ length: SCENE_LIMITS.curves }, (_, i) => ({
+        ...scene.curves[0]!,
+        id: `curve-${i + 1}`,
+      })),
+    };
+    expect(addCurve(many)).toBeNull();
+  });
+
+  it('adds an empty curve with an object of its own, with fresh ids', () => {
+    const added = addCurve(scene)!;
+    expect(added.scene.curves).toHaveLength(scene.curves.length + 1);
+    expect(added.scene.curves.at(-1)!.id).toBe(added.curveId);
+    expect(added.scene.curves.at(-1)!.points).toEqual([]);
+    expect(added.scene.objects.at(-1)!.curveId).toBe(added.curveId);
+    expect(new Set(added.scene.curves.map((c) => c.id)).size).toBe(added.scene.curves.length);
   });
 });

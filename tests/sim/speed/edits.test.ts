@@ -1,9 +1,14 @@
 // The ease-curve editor's pure edits (Node: they need no DOM).
 import { describe, expect, it } from 'vitest';
-import { createCurveSpec, createObject, createScene } from '../../../src/sim/default-scene';
+import {
+  createCurveSpec,
+  createObject,
+  createScene,
+  defaultScene,
+} from '../../../src/sim/default-scene';
 import type { SpeedSpec } from '../../../src/sim/scene';
 import { validateScene } from '../../../src/sim/schema';
-import { keysOf } from '../../../src/sim/speed/edits';
+import { keysOf, setTrail } from '../../../src/sim/speed/edits';
 
 describe('keys of a preset', () => {
   it('leaves a key free where a CSS ease has a vertical tangent, so the scene stays valid', () => {
@@ -20,5 +25,16 @@ describe('keys of a preset', () => {
     });
     const object = createObject(curve.id, { speed: { kind: 'keys', keys, monotone: false } });
     expect(validateScene(createScene({ curves: [curve], objects: [object] })).ok).toBe(true);
+  });
+});
+
+describe('the motion trail', () => {
+  it('turns one object’s trail on and off; the same value is the same scene (no undo step)', () => {
+    const scene = defaultScene();
+    const id = scene.objects[0]!.id;
+    const on = setTrail(scene, id, !scene.objects[0]!.trail);
+    expect(on.objects[0]!.trail).toBe(!scene.objects[0]!.trail);
+    expect(setTrail(on, id, on.objects[0]!.trail)).toBe(on);
+    expect(setTrail(scene, 'no-such-object', true)).toBe(scene);
   });
 });
