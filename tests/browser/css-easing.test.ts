@@ -2,6 +2,11 @@
 // (`element.animate(…, { easing })`, `getComputedTiming().progress`) on the same curves and times.
 import { afterAll, describe, expect, it } from 'vitest';
 import { cssCubicBezier } from '../../src/core/speed/css-cubic-bezier';
+import { evaluateLinearEasing, linearEasingFor } from '../../src/core/speed/css-linear';
+import type { DistanceTime } from '../../src/core/speed/distance-time';
+import { generalDistanceTime } from '../../src/core/speed/general-distance-time';
+import { SPEED_PRESETS } from '../../src/core/speed/presets';
+import { createDistanceTime } from '../../src/core/speed/speed-function';
 
 /**
  * Animation time is exact in whole milliseconds (Chromium keeps it in 0.1 ms steps), so with a
@@ -100,4 +105,44 @@ describe('cssCubicBezier(…).progress against Chromium', () => {
     // compiled solver may fuse multiply-adds). A regression bound, an order above that.
     expect(worst).toBeLessThan(1e-11);
   });
+});
+
+const LINEAR_SOURCES: readonly (readonly [string, DistanceTime])[] = [
+  ...SPEED_PRESETS.map((preset) => [preset.id, createDistanceTime(preset.spec)] as const),
+  [
+    'keys that overshoot and come back',
+    generalDistanceTime([
+      { t: 0, s: 0, v: 0 },
+      { t: 0.4, s: 1.2, v: 0 },
+      { t: 1, s: 1, v: 0 },
+    ]),
+  ],
+  ['cubic-bezier(0, 1, 0, 1)', cssCubicBezier(0, 1, 0, 1)],
+  ['cubic-bezier(0.68, -0.55, 0.265, 1.55)', cssCubicBezier(0.68, -0.55, 0.265, 1.55)],
+];
+
+describe('linearEasingFor(…).text in Chromium', () => {
+  for (const tolerance of [1e-3, 1e-4]) {
+    it(`is accepted, and its progress is within ε = ${tolerance} of the function (${LINEAR_SOURCES.length} functions × 51 times)`, () => {
+      const failures: string[] = [];
+      let worstAgainstStops = 0;
+      for (const [name, source] of LINEAR_SOURCES) {
+        const easing = linearEasingFor(source, { tolerance });
+        expect(CSS.supports('transition-timing-function', easing.text)).toBe(true);
+        const browser = browserProgress(easing.text, TIME_STEPS);
+        TIME_STEPS.forEach((step, i) => {
+          const t = step / DURATION;
+          const error = Math.abs(browser[i]! - source.position(t));
+          if (!(error <= tolerance)) failures.push(`${name} at t = ${t}: ${error}`);
+          worstAgainstStops = Math.max(
+            worstAgainstStops,
+            Math.abs(browser[i]! - evaluateLinearEasing(easing.stops, t)),
+          );
+        });
+      }
+      expect(failures).toEqual([]);
+      // Chromium interpolates the same stops: observed agreement to 2.2e-16.
+      expect(worstAgainstStops).toBeLessThan(1e-9);
+    });
+  }
 });
