@@ -25,3 +25,4 @@ export * from './anticipation';
 export * from './twist';
 export { helixFrenetFrame, helixRotationMinimizingFrame } from './helix-frame';
 export * from './frame-track';
+export * from './frame-mode';
