@@ -24,7 +24,8 @@ import {
   workPlaneThrough,
 } from '../scene/curves/work-plane';
 import type { EditorState } from '../ui/editor-state';
-import { addPoint, movePoint, setTangent } from '../sim/curves/edits';
+import { activeCurveId, addPoint, movePoint, setTangent } from '../sim/curves/edits';
+import { SCENE_LIMITS } from '../sim/schema';
 
 /** A press that moves less than this (CSS pixels) is a click, not an orbit or a drag. */
 const CLICK_SLOP_PIXELS = 5;
