@@ -21,14 +21,26 @@ export function sampleAtFrames(speed: DistanceTime, frames: number): number[] {
   return Array.from({ length: frames + 1 }, (_, f) => speed.position(f / frames));
 }
 
+/** The slowest and fastest speed of a distance–time function and when they happen. */
 export interface SpeedExtremes {
+  /** The smallest v(t), t ∈ [0, 1] (negative where the object runs back). */
   readonly minimum: number;
   readonly timeOfMinimum: number;
+  /** The largest v(t) (may be +Infinity beside a CSS curve's vertical tangent). */
   readonly maximum: number;
   readonly timeOfMaximum: number;
 }
 
+/**
+ * The speed extremes over [0, 1] (see the file comment: breakpoints, a grid of `cells` per piece,
+ * and each sign change of a located by bisection on the exact acceleration). For the plots'
+ * ranges and the "never runs back" check; `cells` ≥ 1 (default 64).
+ */
 export function speedExtremes(speed: DistanceTime, cells = 64): SpeedExtremes {
+  requireFinite(cells, 'cells');
+  if (!(Number.isInteger(cells) && cells >= 1)) {
+    throw new RangeError(`cells must be a positive integer, got ${cells}`);
+  }
   let minimum = Infinity;
   let maximum = -Infinity;
   let timeOfMinimum = 0;

@@ -17,11 +17,12 @@
  */
 import { CSS_BEZIER_EXACT_EPSILON } from '../tolerance';
 import { cssCubicBezier, type CubicBezierPoints } from './css-cubic-bezier';
-import { CSS_EASING_KEYWORDS } from './css-text';
+import { CSS_EASING_KEYWORDS, formatCssEasing, parseCssEasing } from './css-text';
 import { isMonotone } from './analysis';
 import type { DistanceTime } from './distance-time';
 
 export interface CssFit {
+  /** The fitted control points, unrounded. */
   readonly points: CubicBezierPoints;
   /** √(E/m): root-mean-square error in s over the sample times. */
   readonly rmsError: number;
@@ -75,6 +76,50 @@ export function fitCssCubicBezier(source: DistanceTime, options: CssFitOptions =
     rmsError: Math.sqrt(best!.cost / m),
     maxError,
   };
+}
+
+/** What a "copy as CSS" button needs: the text to paste and how far it is from the source. */
+export interface CubicBezierEasing {
+  /** `cubic-bezier(0.364, 0, 0.636, 1)` or a keyword, as `formatCssEasing` writes it. */
+  readonly text: string;
+  /** The control points as written in `text` (rounded to `decimals`). */
+  readonly points: CubicBezierPoints;
+  /**
+   * The largest |progress(t) − s(t)| of the written curve, as a browser evaluates it
+   * (`cssCubicBezier(…).progress`), over the 1,001 times t = 0, 0.001, …, 1.
+   */
+  readonly maxError: number;
+  /** The root-mean-square of the same differences. */
+  readonly rmsError: number;
+}
+
+/**
+ * The nearest CSS `cubic-bezier()` to any distance–time function, written for pasting: the fit
+ * of `fitCssCubicBezier` (same options), rounded to `decimals` places (default 3, as hand-written
+ * CSS has), with its error measured on what was written. A cubic-bezier has one shape (an
+ * S-curve at most): a function with several phases or that overshoots and returns is matched
+ * only roughly, and `maxError` says how roughly; `linearEasingFor` meets any stated error.
+ */
+export function cubicBezierEasingFor(
+  source: DistanceTime,
+  options: CssFitOptions & { readonly decimals?: number } = {},
+): CubicBezierEasing {
+  const fit = fitCssCubicBezier(source, options);
+  const text = formatCssEasing(fit.points, { decimals: options.decimals ?? 3 });
+  const parsed = parseCssEasing(text);
+  // The fit keeps x1, x2 in [0, 1] and rounding keeps them there, so the text always parses.
+  const points = parsed.ok ? parsed.points : fit.points;
+  const written = cssCubicBezier(points.x1, points.y1, points.x2, points.y2);
+  let maxError = 0;
+  let sumOfSquares = 0;
+  const count = 1001;
+  for (let i = 0; i < count; i++) {
+    const t = i / (count - 1);
+    const difference = Math.abs(written.progress(t) - source.position(t));
+    maxError = Math.max(maxError, difference);
+    sumOfSquares += difference * difference;
+  }
+  return { text, points, maxError, rmsError: Math.sqrt(sumOfSquares / count) };
 }
 
 const finiteOr = (value: number, fallback: number) => (Number.isFinite(value) ? value : fallback);

@@ -68,3 +68,12 @@ describe('timeAtDistance', () => {
     expect(timeAtDistance(easeSine, -0.1)).toBeNull();
   });
 });
+
+describe('speedExtremes input check', () => {
+  it('rejects a cell count that is not a positive integer', () => {
+    expect(() => speedExtremes(easeSine, 0)).toThrow(RangeError);
+    expect(() => speedExtremes(easeSine, 2.5)).toThrow(RangeError);
+    expect(() => speedExtremes(easeSine, Number.NaN)).toThrow(RangeError);
+    expect(speedExtremes(easeSine, 1).maximum).toBeCloseTo(Math.PI / 2, 12);
+  });
+});

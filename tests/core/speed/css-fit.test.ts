@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { formatCssEasing } from '../../../src/core/speed/css-text';
+import { formatCssEasing, parseCssEasing } from '../../../src/core/speed/css-text';
 import { cssCubicBezier } from '../../../src/core/speed/css-cubic-bezier';
-import { fitCssCubicBezier } from '../../../src/core/speed/css-fit';
+import { cubicBezierEasingFor, fitCssCubicBezier } from '../../../src/core/speed/css-fit';
+import type { DistanceTime } from '../../../src/core/speed/distance-time';
 import { easeParabolic } from '../../../src/core/speed/ease-parabolic';
 import { easeSine } from '../../../src/core/speed/ease-sine';
 import { constantSpeed } from '../../../src/core/speed/constant-speed';
@@ -72,5 +73,44 @@ describe('fitCssCubicBezier with the monotone constraint', () => {
     const free = fitCssCubicBezier(easeSine, { monotone: false });
     expect(free.rmsError).toBeLessThanOrEqual(constrained.rmsError * (1 + 1e-9));
     expect(free.points.y1).toBeLessThan(0);
+  });
+});
+
+describe('cubicBezierEasingFor', () => {
+  /** The error of pasted text, measured independently: parse it, evaluate as a browser does. */
+  function errorOfText(text: string, source: DistanceTime): number {
+    const parsed = parseCssEasing(text);
+    if (!parsed.ok) throw new Error(parsed.message);
+    const { x1, y1, x2, y2 } = parsed.points;
+    const curve = cssCubicBezier(x1, y1, x2, y2);
+    let worst = 0;
+    for (let i = 0; i <= 1000; i++) {
+      worst = Math.max(worst, Math.abs(curve.progress(i / 1000) - source.position(i / 1000)));
+    }
+    return worst;
+  }
+
+  it('writes the sine ease as cubic-bezier(0.364, 0, 0.636, 1), within 3e-4 as written', () => {
+    const easing = cubicBezierEasingFor(easeSine);
+    expect(easing.text).toBe('cubic-bezier(0.364, 0, 0.636, 1)');
+    expect(easing.points).toEqual({ x1: 0.364, y1: 0, x2: 0.636, y2: 1 });
+    expect(easing.maxError).toBe(errorOfText(easing.text, easeSine));
+    expect(easing.maxError).toBeLessThan(3e-4);
+    expect(easing.rmsError).toBeLessThanOrEqual(easing.maxError);
+  });
+
+  it('reports honestly how roughly a three-phase ease fits one cubic-bezier (lecture example)', () => {
+    const lecture = easeParabolic(20 / 60, 35 / 60);
+    const easing = cubicBezierEasingFor(lecture);
+    expect(easing.maxError).toBe(errorOfText(easing.text, lecture));
+    expect(easing.maxError).toBeGreaterThan(1e-3);
+    expect(easing.maxError).toBeLessThan(0.05);
+  });
+
+  it('writes constant speed as a curve with x(u) = y(u), error 0', () => {
+    const easing = cubicBezierEasingFor(constantSpeed);
+    expect(easing.points.x1).toBe(easing.points.y1);
+    expect(easing.points.x2).toBe(easing.points.y2);
+    expect(easing.maxError).toBeLessThan(1e-12);
   });
 });
