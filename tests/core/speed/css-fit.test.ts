@@ -107,10 +107,10 @@ describe('cubicBezierEasingFor', () => {
     expect(easing.maxError).toBeLessThan(0.05);
   });
 
-  it('writes constant speed as a curve with x(u) = y(u), error 0', () => {
+  it('writes constant speed as a curve with x(u) = y(u): off only by the browser solver’s 1e-7', () => {
     const easing = cubicBezierEasingFor(constantSpeed);
     expect(easing.points.x1).toBe(easing.points.y1);
     expect(easing.points.x2).toBe(easing.points.y2);
-    expect(easing.maxError).toBeLessThan(1e-12);
+    expect(easing.maxError).toBeLessThan(1e-7);
   });
 });
