@@ -10,6 +10,7 @@
  * −z, so the camera's local axes are (u, v, −w), a right-handed rotation (`cameraOrientation`).
  */
 import type { ArcLengthParametrization } from '../arc-length/parametrization';
+import { requireFinite, requireFiniteVec3 } from '../errors';
 import { perpendicularNormal, unitVector } from '../frames/frame';
 import { pointAt } from '../frames/samples';
 import { fromRotationMatrix } from '../rotation/rotation-matrix';
@@ -72,6 +73,8 @@ export interface CameraFrameOptions {
 /**
  * The lecture's camera frame at `position` looking at `centerOfInterest`. Exact to round-off.
  *
+ * NaN or ±Infinity in position, COI, up or tilt raises a RangeError.
+ *
  * Degenerate input (never NaN, status says which):
  * - |COI − POS| ≤ `CENTER_OF_INTEREST_RELATIVE_DISTANCE`·sceneSize: the previous view (or −z
  *   without one) is kept;
@@ -84,6 +87,10 @@ export function cameraFrame(
   centerOfInterest: Vec3,
   options: CameraFrameOptions = {},
 ): CameraResult {
+  requireFiniteVec3(position, 'position');
+  requireFiniteVec3(centerOfInterest, 'centerOfInterest');
+  if (options.up !== undefined) requireFiniteVec3(options.up, 'up');
+  requireFinite(options.tilt ?? 0, 'tilt');
   const previous = options.previous;
   const toward = sub(centerOfInterest, position);
   const sceneSize = options.sceneSize ?? 1;

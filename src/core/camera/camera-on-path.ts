@@ -4,6 +4,7 @@
  * is passed in, nothing is remembered here.
  */
 import type { ArcLengthParametrization } from '../arc-length/parametrization';
+import { requireFinite } from '../errors';
 import { pointAt } from '../frames/samples';
 import type { Vec3 } from '../vector';
 import {
@@ -39,9 +40,13 @@ export interface CameraOnPath {
  * The camera frame at s (see `cameraFrame` for the formulas and fallbacks). Status
  * 'zero-length-path' where the COI mode needed the camera's path and it has length 0 (the camera
  * then also sits on its COI; the previous view is kept). The scene size of the degenerate test is
- * the path's length (or 1 for a path of length 0).
+ * the path's length (or 1 for a path of length 0). NaN or ±Infinity in s, time or seconds raises a
+ * RangeError.
  */
 export function cameraOnPath(input: CameraOnPathInput): CameraOnPath {
+  requireFinite(input.s, 's');
+  requireFinite(input.time, 'time');
+  requireFinite(input.seconds, 'seconds');
   const L = input.path.length as number;
   const s = input.s < 0 ? 0 : input.s > L ? L : input.s;
   const position = pointAt(input.path, s);

@@ -15,7 +15,7 @@
  * linearly moving one (both tested at 30, 60 and 144 fps). For a target that curves between frames the rates
  * differ by O(dt²) (the hold's error).
  */
-import { requireFinite } from '../errors';
+import { requireFinite, requireFiniteVec3 } from '../errors';
 import type { Vec3 } from '../vector';
 
 /** λ = ln 100 / T₉₉ (1/s). T₉₉ must be > 0 (RangeError). */
@@ -30,8 +30,9 @@ export function dampingRate(timeToClose99: number): number {
 /**
  * One frame of damping (see the module comment): from `current` (x₀) towards a target that went
  * from `previousTarget` (g₀) to `target` (g₁) during `dt` seconds. dt = 0 returns x₀ (no time
- * passed); dt < 0 or non-finite raises RangeError. For λ·dt < 1e-8 the hold's factor
- * (1 − e^(−λdt))/(λdt) is taken as 1 − λdt/2 (its series), avoiding the quotient of tiny numbers.
+ * passed); dt < 0, or a non-finite dt or coordinate, raises RangeError. The hold's factor
+ * (1 − e^(−λdt))/(λdt) is computed as −expm1(−λdt)/(λdt), accurate to a few ulps for every
+ * λdt > 0 (no cancellation, so no small-step branch).
  */
 export function dampTowards(
   current: Vec3,
@@ -40,12 +41,15 @@ export function dampTowards(
   dt: number,
   timeToClose99: number,
 ): Vec3 {
+  requireFiniteVec3(current, 'current');
+  requireFiniteVec3(previousTarget, 'previousTarget');
+  requireFiniteVec3(target, 'target');
   requireFinite(dt, 'dt');
   if (dt < 0) throw new RangeError(`dt must not be negative, got ${dt}`);
   if (dt === 0) return current;
   const x = dampingRate(timeToClose99) * dt;
   const decay = Math.exp(-x);
-  const hold = x < 1e-8 ? 1 - x / 2 : -Math.expm1(-x) / x;
+  const hold = -Math.expm1(-x) / x;
   const out: [number, number, number] = [0, 0, 0];
   for (let i = 0; i < 3; i++) {
     const g0 = previousTarget[i] as number;

@@ -4,6 +4,7 @@
  * (no roll about the vertical at all), which is what a car or a walker wants, and is undefined
  * where the path runs along the up vector (a vertical climb).
  */
+import { requireFiniteVec3 } from '../errors';
 import { PARALLEL_UNIT_VECTORS_SINE } from '../tolerance';
 import { cross, dot, length, type Vec3 } from '../vector';
 import { frameFromTangentAndNormal, perpendicularNormal, unitVector, type Frame } from './frame';
@@ -23,9 +24,10 @@ export interface UpVectorFrame {
  * Degenerate input: where sin∠(T, U) < `PARALLEL_UNIT_VECTORS_SINE` (or U = 0) the frame has no
  * up; the previous frame's normal made perpendicular to T is kept (its roll), or without a
  * previous frame (or one whose normal is along T too) `perpendicularNormal(T)`. Status
- * 'tangent-parallel-to-up' then. Never NaN.
+ * 'tangent-parallel-to-up' then. Never NaN; a non-finite `up` raises RangeError.
  */
 export function upVectorFrame(tangent: Vec3, up: Vec3, previous?: Frame): UpVectorFrame {
+  requireFiniteVec3(up, 'up');
   const unitUp = unitVector(up);
   const sine = unitUp ? length(cross(tangent, unitUp)) : 0;
   if (sine >= PARALLEL_UNIT_VECTORS_SINE) {

@@ -140,3 +140,12 @@ describe('up modes and cameraOnPath', () => {
     expect(maxAbsDifference(result.frame.up, [0, 0, 1])).toBeLessThan(1e-15);
   });
 });
+
+describe('public boundary', () => {
+  it('refuses NaN in the position, the COI, the up vector and the tilt', () => {
+    expect(() => cameraFrame([Number.NaN, 0, 0], [1, 0, 0])).toThrow(RangeError);
+    expect(() => cameraFrame([0, 0, 0], [1, Number.POSITIVE_INFINITY, 0])).toThrow(RangeError);
+    expect(() => cameraFrame([0, 0, 0], [1, 0, 0], { up: [0, Number.NaN, 0] })).toThrow(RangeError);
+    expect(() => cameraFrame([0, 0, 0], [1, 0, 0], { tilt: Number.NaN })).toThrow(RangeError);
+  });
+});
