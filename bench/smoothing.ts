@@ -6,7 +6,7 @@
  * allocates a tuple per sample). Targets (issue 11): ≤ 10 ms for the FIR kernels and the One
  * Euro filter, ≤ 50 ms for the B-spline approximation. Readouts (RMS, response) are not timed:
  * they are computed once per change in the app, not per sample.
- * Writes bench/results/smoothing.json: rows { method, form, samples, millis, target }.
+ * Writes bench/results/smoothing.json: rows { method, form, samples, millis, cpuMillis, target }.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -48,15 +48,24 @@ const CASES: readonly { readonly spec: SmootherSpec; readonly target: number }[]
 /** Results are kept here so no call can be optimized away. */
 const kept: unknown[] = [];
 
-function time(run: () => unknown): number {
+/**
+ * Median wall-clock and CPU milliseconds of a call. The CPU time (process.cpuUsage: this
+ * process's user + system time) leaves out the time spent waiting for a core, which dominates
+ * the wall clock when the 2-core machine is shared (load average 12–20 during these runs).
+ */
+function time(run: () => unknown): { millis: number; cpuMillis: number } {
   for (let i = 0; i < 5; i++) kept[0] = run();
-  const trials: number[] = [];
+  const wall: number[] = [];
+  const cpu: number[] = [];
   for (let i = 0; i < 15; i++) {
     const start = performance.now();
+    const startCpu = process.cpuUsage();
     kept[0] = run();
-    trials.push(performance.now() - start);
+    const used = process.cpuUsage(startCpu);
+    wall.push(performance.now() - start);
+    cpu.push((used.user + used.system) / 1000);
   }
-  return median(trials);
+  return { millis: median(wall), cpuMillis: median(cpu) };
 }
 
 export const smoothingSuite: BenchmarkSuite = {
@@ -78,6 +87,7 @@ export const smoothingSuite: BenchmarkSuite = {
       form: string;
       samples: number;
       millis: number;
+      cpuMillis: number;
       target: number | null;
     };
     const rows: Row[] = [];
@@ -92,7 +102,7 @@ export const smoothingSuite: BenchmarkSuite = {
         method: name,
         form: 'channels',
         samples: capture.points.length,
-        millis: fast,
+        ...fast,
         target,
       });
       const tuples = time(() => applySmoother(spec, capture));
@@ -100,7 +110,7 @@ export const smoothingSuite: BenchmarkSuite = {
         method: name,
         form: 'Vec3[]',
         samples: capture.points.length,
-        millis: tuples,
+        ...tuples,
         target: null,
       });
     }
@@ -110,15 +120,15 @@ export const smoothingSuite: BenchmarkSuite = {
       method: 'orientations: align, Gaussian σ = 2, renormalize',
       form: 'Quaternion[]',
       samples: orientations.length,
-      millis: time(() => smoothOrientations(orientations, weights)),
+      ...time(() => smoothOrientations(orientations, weights)),
       target: 10,
     });
-    console.log('| method | form | samples | ms | target |');
-    console.log('|---|---|---:|---:|---:|');
+    console.log('| method | form | samples | wall ms | CPU ms | target |');
+    console.log('|---|---|---:|---:|---:|---:|');
     for (const row of rows) {
-      const flag = row.target !== null && row.millis > row.target ? ' (over)' : '';
+      const flag = row.target !== null && row.cpuMillis > row.target ? ' (over)' : '';
       console.log(
-        `| ${row.method} | ${row.form} | ${row.samples} | ${row.millis.toFixed(2)}${flag} | ${row.target ?? ''} |`,
+        `| ${row.method} | ${row.form} | ${row.samples} | ${row.millis.toFixed(2)} | ${row.cpuMillis.toFixed(2)}${flag} | ${row.target ?? ''} |`,
       );
     }
     const out = join(dirname(fileURLToPath(import.meta.url)), 'results', 'smoothing.json');

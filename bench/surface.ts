@@ -5,7 +5,7 @@
  * (targets ≤ 5 ms each), sampling that grid, and the heat-method geodesic on a 128 × 128 mesh
  * (mesh, two banded Cholesky factorizations, trace; no target, the figure is stated). Median
  * of 7 timed calls after 2 warm-ups (3 and 1 for the geodesic).
- * Writes bench/results/surface.json: rows { method, samples, millis, target, length }.
+ * Writes bench/results/surface.json: rows { method, samples, millis, cpuMillis, target, length }.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -24,17 +24,26 @@ import { median } from './timing';
 
 const kept: unknown[] = [];
 
-function time<T>(run: () => T, warmups: number, trials: number): { millis: number; result: T } {
+/** Median wall-clock and CPU (process.cpuUsage) milliseconds; see bench/smoothing.ts for why both. */
+function time<T>(
+  run: () => T,
+  warmups: number,
+  trials: number,
+): { millis: number; cpuMillis: number; result: T } {
   let result = run();
   for (let i = 1; i < warmups; i++) result = run();
-  const times: number[] = [];
+  const wall: number[] = [];
+  const cpu: number[] = [];
   for (let i = 0; i < trials; i++) {
     const start = performance.now();
+    const startCpu = process.cpuUsage();
     result = run();
-    times.push(performance.now() - start);
+    const used = process.cpuUsage(startCpu);
+    wall.push(performance.now() - start);
+    cpu.push((used.user + used.system) / 1000);
     kept[0] = result;
   }
-  return { millis: median(times), result };
+  return { millis: median(wall), cpuMillis: median(cpu), result };
 }
 
 export const surfaceSuite: BenchmarkSuite = {
@@ -47,6 +56,7 @@ export const surfaceSuite: BenchmarkSuite = {
       method: string;
       samples: number;
       millis: number;
+      cpuMillis: number;
       target: number | null;
       length: number | null;
     };
@@ -56,6 +66,7 @@ export const surfaceSuite: BenchmarkSuite = {
       method: 'plane cut (trace + adaptive Gauss length)',
       samples: 256,
       millis: cut.millis,
+      cpuMillis: cut.cpuMillis,
       target: 5,
       length: cut.result.ok ? cut.result.length : null,
     });
@@ -64,6 +75,7 @@ export const surfaceSuite: BenchmarkSuite = {
       method: 'valley: RK4 descent towards B',
       samples: descent.result.points.length,
       millis: descent.millis,
+      cpuMillis: descent.cpuMillis,
       target: 5,
       length: descent.result.length,
     });
@@ -72,6 +84,7 @@ export const surfaceSuite: BenchmarkSuite = {
       method: 'sample the 256 × 256 grid',
       samples: 256 * 256,
       millis: sampling.millis,
+      cpuMillis: sampling.cpuMillis,
       target: null,
       length: null,
     });
@@ -81,6 +94,7 @@ export const surfaceSuite: BenchmarkSuite = {
       method: 'valley: greedy grid walk towards B',
       samples: 256 * 256,
       millis: walk.millis,
+      cpuMillis: walk.cpuMillis,
       target: 5,
       length: walk.result.length,
     });
@@ -90,15 +104,16 @@ export const surfaceSuite: BenchmarkSuite = {
       method: 'geodesic: heat method (mesh, 2 banded Cholesky, trace)',
       samples: 128 * 128,
       millis: geodesic.millis,
+      cpuMillis: geodesic.cpuMillis,
       target: null,
       length: geodesic.result.ok ? geodesic.result.length : null,
     });
-    console.log('| method | samples | ms | target | length |');
-    console.log('|---|---:|---:|---:|---:|');
+    console.log('| method | samples | wall ms | CPU ms | target | length |');
+    console.log('|---|---:|---:|---:|---:|---:|');
     for (const row of rows) {
-      const flag = row.target !== null && row.millis > row.target ? ' (over)' : '';
+      const flag = row.target !== null && row.cpuMillis > row.target ? ' (over)' : '';
       console.log(
-        `| ${row.method} | ${row.samples} | ${row.millis.toFixed(2)}${flag} | ${row.target ?? ''} | ${row.length?.toFixed(4) ?? ''} |`,
+        `| ${row.method} | ${row.samples} | ${row.millis.toFixed(2)} | ${row.cpuMillis.toFixed(2)}${flag} | ${row.target ?? ''} | ${row.length?.toFixed(4) ?? ''} |`,
       );
     }
     const out = join(dirname(fileURLToPath(import.meta.url)), 'results', 'surface.json');
