@@ -13,7 +13,7 @@
  * with exact tangents (the paper's Theorem; measured ≈ 4.0 on a helix against its closed form,
  * tests/core/frames/convergence.test.ts). Exact on a straight line (both reflections fix r).
  * Each step is a product of two reflections, so it is an exact rotation up to round-off: the
- * frames stay orthonormal (measured drift ≲ 1e-15 after 10⁴ steps), and running the samples
+ * frames stay orthonormal (measured drift 9.3e-15 after 10⁴ steps on a helix), and running the samples
  * backwards undoes every step (H₁ is its own inverse and the backward H₂ is H₁H₂H₁).
  */
 import { REFLECTION_MIN_SQUARED_LENGTH, TRANSPORTED_NORMAL_ALONG_TANGENT } from '../tolerance';
