@@ -24,7 +24,10 @@ export interface ClosedFrames {
   readonly seamAngle: Radians;
   /** The total roll spread along the curve: seam + 2π·extraTurns. */
   readonly spreadAngle: Radians;
-  /** |seam| after the correction (measured ≤ 2.3e-15 rad on a torus knot, with or without extra turns): the frames close. */
+  /**
+   * |seam| after the correction (measured ≤ 2.3e-15 rad on a torus knot, with or without extra
+   * turns): the frames close.
+   */
   readonly closingError: Radians;
 }
 

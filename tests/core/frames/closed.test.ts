@@ -72,6 +72,14 @@ describe('closeFrames', () => {
     expect(Math.abs(seamAngle(f[0]!, f[f.length - 1]!))).toBeLessThan(1e-12);
   });
 
+  it('the seam angle converges: 400 and 4,000 steps agree to 1e-8 (1.4885633 rad)', () => {
+    const fine = rmfSamples(samplePath(path, 4000));
+    const coarseSeam = seamAngle(frames[0]!, frames[frames.length - 1]!);
+    const fineSeam = seamAngle(fine[0]!, fine[fine.length - 1]!);
+    expect(Math.abs(fineSeam - coarseSeam)).toBeLessThan(1e-8);
+    expect(Math.abs(fineSeam - 1.4885633)).toBeLessThan(1e-7);
+  });
+
   it('refuses a non-integer number of extra turns', () => {
     expect(() => closeFrames(frames, { extraTurns: 0.5 })).toThrow(RangeError);
   });
