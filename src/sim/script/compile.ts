@@ -337,6 +337,7 @@ function compileActor(
       );
       spec = { kind: 'keys', keys, monotone: false };
       const built = createDistanceTime(spec);
+      speed = built;
       let deviation = 0;
       for (let i = 0; i <= 256; i++) {
         const local = i / 256;
@@ -351,7 +352,7 @@ function compileActor(
         `sampled as ${keys.length} speed keys (the model's speed functions span the whole timeline); largest deviation ${deviation.toExponential(1)} of the path`,
       );
     }
-    speed = createDistanceTime(spec);
+    speed ??= createDistanceTime(spec);
     result = { ...result, curveId: curve.id, speed: spec };
   } else if (phases.length === 1) {
     throw new ScriptError(

@@ -5,7 +5,29 @@ import {
   resampleByArcLength,
   shapeCurve,
 } from '../../../src/core/inbetween';
+import { createArcLengthParametrization } from '../../../src/core/arc-length/parametrization';
+import { arcLength } from '../../../src/core/units';
 import { closedPolyline, distance2, openPolyline } from './helpers';
+
+describe('measureShape', () => {
+  it('measures a polyline exactly as the core’s arc-length parametrization does (1e-12), repeated points included', () => {
+    const shape = closedPolyline([
+      [0, 0],
+      [3, 0],
+      [3, 0],
+      [3, 2],
+      [-1, 4],
+    ]);
+    const ours = measureShape(shape);
+    const core = createArcLengthParametrization(shapeCurve(shape));
+    expect(Math.abs(ours.length - core.length)).toBeLessThan(1e-12);
+    for (let i = 0; i <= 200; i++) {
+      const s = (i / 200) * core.length;
+      const p = core.pointAtArcLength(arcLength(s));
+      expect(distance2(ours.pointAtArcLength(s), [p[0], p[1]])).toBeLessThan(1e-12);
+    }
+  });
+});
 
 describe('resampleByArcLength', () => {
   it('puts a unit square’s 8 samples at its corners and edge midpoints (equal arc length, closed)', () => {
