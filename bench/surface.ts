@@ -4,7 +4,7 @@
  * towards B with a step of 1/256 of the side, the greedy grid walk towards B on a 256 × 256 grid
  * (targets ≤ 5 ms each), sampling that grid, and the heat-method geodesic on a 128 × 128 mesh
  * (mesh, two banded Cholesky factorizations, trace; no target, the figure is stated). Median
- * of 7 timed calls after 2 warm-ups (3 and 1 for the geodesic).
+ * of 15 timed calls after 20 warm-ups for the paths (7 after 2 for the grid, 3 after 1 for the geodesic).
  * Writes bench/results/surface.json: rows { method, samples, millis, cpuMillis, target, length }.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -61,7 +61,7 @@ export const surfaceSuite: BenchmarkSuite = {
       length: number | null;
     };
     const rows: Row[] = [];
-    const cut = time(() => planeCut(surface, a, b, { samples: 256 }), 2, 7);
+    const cut = time(() => planeCut(surface, a, b, { samples: 256 }), 20, 15);
     rows.push({
       method: 'plane cut (trace + adaptive Gauss length)',
       samples: 256,
@@ -70,7 +70,7 @@ export const surfaceSuite: BenchmarkSuite = {
       target: 5,
       length: cut.result.ok ? cut.result.length : null,
     });
-    const descent = time(() => steepestDescent(surface, a, { target: b, step: 6 / 256 }), 2, 7);
+    const descent = time(() => steepestDescent(surface, a, { target: b, step: 6 / 256 }), 20, 15);
     rows.push({
       method: 'valley: RK4 descent towards B',
       samples: descent.result.points.length,
@@ -89,7 +89,7 @@ export const surfaceSuite: BenchmarkSuite = {
       length: null,
     });
     const grid = sampling.result;
-    const walk = time(() => gridDescent(grid, a, b), 2, 7);
+    const walk = time(() => gridDescent(grid, a, b), 20, 15);
     rows.push({
       method: 'valley: greedy grid walk towards B',
       samples: 256 * 256,

@@ -21,7 +21,6 @@
  */
 import { findSpan } from '../curves/bspline-basis';
 import { createBSpline, type BSplineCurve } from '../curves/bspline';
-import { requireFinite } from '../errors';
 import { fitKnots } from '../fitting/bspline-fit';
 import { CHOLESKY_PIVOT_RELATIVE } from '../tolerance';
 import type { Vec3 } from '../vector';
@@ -32,6 +31,7 @@ import {
   requireCount,
   requireFiniteChannels,
   requireFiniteSamples,
+  requireFiniteTimes,
   type Channels,
 } from './samples';
 
@@ -128,8 +128,9 @@ export function bsplineApproximationChannels(
   }
   let start = Infinity;
   let end = -Infinity;
+  requireFiniteTimes(times);
   for (let i = 0; i < m; i++) {
-    const t = requireFinite(times[i]!, `times[${i}]`);
+    const t = times[i]!;
     start = Math.min(start, t);
     end = Math.max(end, t);
   }

@@ -16,7 +16,7 @@
  * RangeError); a path returning NaN raises RangeError naming the time.
  */
 import { requireFinite, requireFiniteVec3 } from '../errors';
-import type { Vec3 } from '../vector';
+import { isFiniteVec3, type Vec3 } from '../vector';
 import { createRandom } from './random';
 import { requireCount, requirePositive } from './samples';
 
@@ -83,7 +83,8 @@ export function generateCapture(settings: CaptureSettings): GeneratedCapture {
   let afterGap = false;
   for (let i = 0; i < count; i++) {
     const t = start + i / rate;
-    const exact = requireFiniteVec3(settings.path(t), `path(${t})`);
+    const exact = settings.path(t);
+    if (!isFiniteVec3(exact)) requireFiniteVec3(exact, `path(${t})`);
     let p: Vec3 = [
       exact[0] + sigma * random.normal(),
       exact[1] + sigma * random.normal(),

@@ -25,6 +25,7 @@ import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
 import {
   requireFiniteChannels,
   requireFiniteSamples,
+  requireFiniteTimes,
   requirePositive,
   type Channels,
 } from './samples';
@@ -127,7 +128,7 @@ export function oneEuroFilter(
   if (times.length !== points.length) {
     throw new RangeError(`times (${times.length}) and points (${points.length}) differ in length`);
   }
-  times.forEach((t, i) => requireFinite(t, `times[${i}]`));
+  requireFiniteTimes(times);
   const out = new Array<Vec3>(points.length);
   const cutoffs = new Array<number>(points.length);
   let state: OneEuroState | null = null;
@@ -161,7 +162,7 @@ export function oneEuroFilterChannels(
   if (times.length !== n) {
     throw new RangeError(`times (${times.length}) and samples (${n}) differ in length`);
   }
-  for (let i = 0; i < n; i++) requireFinite(times[i]!, `times[${i}]`);
+  requireFiniteTimes(times);
   const minCutoff = parameters.minCutoff;
   const beta = parameters.beta;
   const derivativeCutoff = parameters.derivativeCutoff ?? 1;

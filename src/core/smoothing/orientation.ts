@@ -12,7 +12,12 @@
  * within one sample step) falls back to the aligned input sample; `fallbacks` counts them.
  * NaN or ±Infinity in a sample raises RangeError. O(N(2m + 1)).
  */
-import { normalize, requireFiniteQuaternion, type Quaternion } from '../rotation/quaternion';
+import {
+  isFiniteQuaternion,
+  normalize,
+  requireFiniteQuaternion,
+  type Quaternion,
+} from '../rotation/quaternion';
 import { filterChannel, type EndMode } from './fir';
 
 export interface OrientationSmoothing {
@@ -31,7 +36,7 @@ export function alignQuaternionSigns(samples: readonly Quaternion[]): {
   const out: Quaternion[] = [];
   let flipped = 0;
   samples.forEach((q, i) => {
-    requireFiniteQuaternion(q, `orientations[${i}]`);
+    if (!isFiniteQuaternion(q) || q.length !== 4) requireFiniteQuaternion(q, `orientations[${i}]`);
     const previous = out[i - 1];
     const d = previous
       ? previous[0] * q[0] + previous[1] * q[1] + previous[2] * q[2] + previous[3] * q[3]

@@ -68,6 +68,18 @@ export function requireFiniteChannels(channels: Channels, name = 'channels'): Ch
   return channels;
 }
 
+/**
+ * Checks a list of times: every entry finite, else a RangeError naming it. The message is only
+ * built for the failing entry (building one per sample would cost more than the smoothing).
+ */
+export function requireFiniteTimes(times: ArrayLike<number>, name = 'times'): void {
+  for (let i = 0; i < times.length; i++) {
+    if (!Number.isFinite(times[i]!)) {
+      throw new RangeError(`${name}[${i}] must be a finite number, got ${String(times[i])}`);
+    }
+  }
+}
+
 /** Vec3 samples as channels. */
 export function channelsOf(points: readonly Vec3[]): Channels {
   const [x, y, z] = toChannels(points);
