@@ -2,8 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { createBezier } from '../../../src/core/curves/bezier';
 import { createHelix } from '../../../src/core/curves/helix';
 import { createPolyline } from '../../../src/core/curves/polyline';
+import { createSpline } from '../../../src/core/curves/spline';
 import {
   curvatureVector,
+  parameterAt,
   samplePath,
   samplePositionsAndTangents,
 } from '../../../src/core/frames/samples';
@@ -67,6 +69,29 @@ describe('samplePath', () => {
 
   it('refuses a non-integer step count', () => {
     expect(() => samplePath(parametrize(createHelix(1, 0, 1)), 2.5)).toThrow(RangeError);
+  });
+});
+
+describe('parameterAt', () => {
+  it('where u(s) is NaN (a closed Bézier of length 2.6e-23, found by the properties), falls back to s/L', () => {
+    const curve = createSpline({
+      type: 'bezier',
+      points: [
+        [1.4229906597824645e-23, 0, 0],
+        [1.4229906597824645e-23, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ],
+      closed: true,
+    });
+    const path = parametrize(curve);
+    expect(Number.isNaN(path.parameterAtArcLength((path.length / 2) as never))).toBe(true);
+    const u = parameterAt(path, path.length / 2);
+    expect(u).toBeGreaterThanOrEqual(0);
+    expect(u).toBeLessThanOrEqual(1);
+    expect(samplePath(path, 4).every((p) => p.position.every(Number.isFinite))).toBe(true);
   });
 });
 
