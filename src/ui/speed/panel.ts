@@ -37,6 +37,15 @@ import {
   setInputValue,
 } from '../dom';
 import { createNumberField } from '../fields/number-field';
+import { createCssCopy } from './css-copy';
+import {
+  describeSpeed,
+  sameSpeedSpec,
+  speedFacts,
+  unitScale,
+  UNIT_LABELS,
+  type VelocityUnit,
+} from './model';
 import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
 import { formatValue } from '../plot/ticks';
 import {
@@ -64,14 +73,6 @@ const TANGENT_COLOR = '#ae3ec9';
 const SPLIT_COLOR = '#2f9e44';
 const BACKWARD_COLOR = '#d9480f';
 const DRAG_GESTURE = 'speed-editor-drag';
-
-export type VelocityUnit = 'path-per-frame' | 'path-per-second' | 'units-per-second';
-
-const UNIT_LABELS: Record<VelocityUnit, { v: string; a: string }> = {
-  'path-per-frame': { v: 'path / frame', a: 'path / frame²' },
-  'path-per-second': { v: 'path / s', a: 'path / s²' },
-  'units-per-second': { v: 'scene units / s', a: 'scene units / s²' },
-};
 
 /** L, the length of the object's path in scene units (0 when its curve is missing or empty). */
 function pathLength(scene: Scene, object: MovingObject): number {
@@ -384,6 +385,16 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     className: 'ml-note',
   });
 
+  const facts = element('p', { className: 'ml-note', data: { test: 'speed-facts' } });
+  const cssCopy = createCssCopy(
+    () => {
+      const spec = currentSpec();
+      return spec === null ? null : distanceTimeOf(spec);
+    },
+    (message, kind) => context.notify(message, kind),
+  );
+  let copiedSpec: SpeedSpec | null = null;
+
   root.append(
     heading,
     empty,
@@ -397,6 +408,8 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     warning,
     unitRow,
     linkedHost,
+    facts,
+    cssCopy.element,
     help,
   );
   container.append(root);
@@ -588,9 +601,14 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     }
     const F = scene.timeline.frames;
     const spec = object.speed;
-    heading.textContent = `${object.name}: ${describe(spec, F)}`;
+    if (spec !== copiedSpec) {
+      // The copied text was of the previous function.
+      copiedSpec = spec;
+      cssCopy.reset();
+    }
+    heading.textContent = `${object.name}: ${describeSpeed(spec, F)}`;
     const matching = SPEED_PRESETS.filter(
-      (p) => sameSpec(sceneSpeedSpec(p.spec), spec) && (p.frames === null || p.frames === F),
+      (p) => sameSpeedSpec(sceneSpeedSpec(p.spec), spec) && (p.frames === null || p.frames === F),
     );
     for (const preset of SPEED_PRESETS) {
       const pressed =
@@ -731,7 +749,7 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     editor.setSeries(series);
     editor.setHandles(handles);
     editor.setSummary(
-      `Distance–time curve of ${describe(spec, F)}: s goes from ${formatValue(ease.position(0))} ` +
+      `Distance–time curve of ${describeSpeed(spec, F)}: s goes from ${formatValue(ease.position(0))} ` +
         `at frame 0 to ${formatValue(ease.position(1))} at frame ${F}. ${handles.length} handles.` +
         (backward.length > 0 ? ` Runs backwards in ${backward.length} interval(s).` : ''),
     );
@@ -741,13 +759,10 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
     const times = sampleTimes(ease.breakpoints);
     // v(t) is per unit of normalized time: divide by the duration in the chosen time unit, and
     // multiply by the path length L for scene units (the object's speed is v · L / T).
-    const duration = unit === 'path-per-frame' ? F : F / fps;
-    const distance = unit === 'units-per-second' ? length : 1;
-    const v: PlotPoint[] = times.map((t) => [t * F, (ease.velocity(t) * distance) / duration]);
-    const a: PlotPoint[] = times.map((t) => [
-      t * F,
-      (ease.acceleration(t) * distance) / (duration * duration),
-    ]);
+    const scale = unitScale(unit, F, fps, length);
+    const v: PlotPoint[] = times.map((t) => [t * F, ease.velocity(t) * scale.velocity]);
+    const a: PlotPoint[] = times.map((t) => [t * F, ease.acceleration(t) * scale.acceleration]);
+    facts.textContent = speedFacts(ease, unit, F, fps, length);
     // Vertical tangents of a CSS ease give ±Infinity: the plot breaks the line there.
     velocityPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].v });
     accelerationPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].a });
@@ -820,40 +835,4 @@ export function mountSpeedPanel(container: HTMLElement, context: AppContext): Pa
       root.remove();
     },
   };
-}
-
-/** A line of text naming the function and its parameters in frames. */
-function describe(spec: SpeedSpec, frames: number): string {
-  const f = (t: number) => formatValue(t * frames, 4);
-  switch (spec.kind) {
-    case 'constant':
-      return 'constant speed';
-    case 'sine':
-      return 'sine ease in / ease out';
-    case 'sine-cruise':
-      return `sine ease in until frame ${f(spec.t1)}, constant speed, sine ease out from frame ${f(spec.t2)}`;
-    case 'parabolic':
-      return `constant acceleration until frame ${f(spec.t1)}, constant speed, deceleration from frame ${f(spec.t2)}`;
-    case 'keys':
-      return `${spec.keys.length} keys${spec.monotone ? ', kept monotone' : ''}`;
-    case 'css':
-      return `CSS ${formatCssEasing(spec, { decimals: 4 })}`;
-  }
-}
-
-/** Two specs describe the same function (same kind and numbers). */
-function sameSpec(a: SpeedSpec, b: SpeedSpec): boolean {
-  const close = (x: number, y: number) => Math.abs(x - y) < 1e-12;
-  if (a.kind !== b.kind) return false;
-  if (
-    (a.kind === 'sine-cruise' || a.kind === 'parabolic') &&
-    (b.kind === 'sine-cruise' || b.kind === 'parabolic')
-  ) {
-    return close(a.t1, b.t1) && close(a.t2, b.t2);
-  }
-  if (a.kind === 'css' && b.kind === 'css') {
-    return close(a.x1, b.x1) && close(a.y1, b.y1) && close(a.x2, b.x2) && close(a.y2, b.y2);
-  }
-  if (a.kind === 'keys' && b.kind === 'keys') return JSON.stringify(a) === JSON.stringify(b);
-  return true;
 }

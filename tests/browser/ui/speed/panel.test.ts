@@ -304,4 +304,66 @@ describe('the ease-curve editor', () => {
     box.click();
     expect(h.store.scene.objects[0]!.trail).toBe(true);
   });
+
+  it('copies any function as the nearest cubic-bezier() and as linear(), with the error shown', async () => {
+    const h = harness({ kind: 'sine-cruise', t1: 0.25, t2: 0.75 });
+    const buttons = [...h.root.querySelectorAll('button')];
+    const cubic = buttons.find((b) => b.textContent === 'Copy as cubic-bezier()')!;
+    const linear = buttons.find((b) => b.textContent === 'Copy as linear()')!;
+    const text = h.root.querySelector<HTMLTextAreaElement>('textarea[data-field="css-copy"]')!;
+    const error = h.root.querySelector('[data-test="css-copy-error"]')!;
+    expect(text.closest<HTMLElement>('div')!.hidden).toBe(true);
+    cubic.click();
+    // The text stays visible (the fallback when the clipboard is refused).
+    expect(text.closest<HTMLElement>('div')!.hidden).toBe(false);
+    expect(text.value).toMatch(/^cubic-bezier\(0\.\d+, [-\d.]+, 0\.\d+, [-\d.]+\)$/);
+    expect(error.textContent).toMatch(/^Nearest cubic-bezier \(least squares\): largest error /);
+    await expect.poll(() => h.notes.length).toBeGreaterThan(0);
+    expect(h.notes.at(-1)).toMatch(/^Copied cubic-bezier|^Could not copy: the text is selected/);
+    linear.click();
+    expect(text.value).toMatch(/^linear\(0, /);
+    expect(error.textContent).toMatch(/^linear\(\) with \d+ stops: .* within the 0\.1 % asked\.$/);
+    // A new function forgets the copied text.
+    h.store.update((scene) => ({
+      ...scene,
+      objects: scene.objects.map((o) => ({ ...o, speed: { kind: 'constant' } })),
+    }));
+    await nextFrame();
+    await nextFrame();
+    expect(text.closest<HTMLElement>('div')!.hidden).toBe(true);
+  });
+
+  it('states the speed facts under v(t): top speed and when', async () => {
+    const h = harness({ kind: 'sine' }, 60);
+    await nextFrame();
+    const facts = h.root.querySelector('[data-test="speed-facts"]')!;
+    // v = (π/2) sin(πt) per timeline: π/120 = 0.02618 path per frame at frame 30.
+    expect(facts.textContent).toBe(
+      'Top speed 0.02618 path / frame at frame 30; slowest 0 path / frame at frame 0.',
+    );
+  });
+
+  it('a key velocity the store refuses is shown at the field, the scene unchanged', async () => {
+    const h = harness({
+      kind: 'keys',
+      monotone: false,
+      keys: [
+        { t: 0, s: 0, v: null },
+        { t: 1, s: 1, v: null },
+      ],
+    });
+    const editor = plots(h.root)[0]!;
+    editor.canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'n', bubbles: true }));
+    await nextFrame();
+    const v = h.root.querySelector<HTMLInputElement>('input[data-field="key-v"]')!;
+    expect(v.disabled).toBe(false);
+    const before = h.store.scene;
+    const shown = v.value;
+    v.value = '1e300';
+    v.dispatchEvent(new Event('change'));
+    expect(h.store.scene).toBe(before);
+    expect(v.value).toBe(shown);
+    const message = v.closest('.number-field')!.querySelector('.number-field__message')!;
+    expect(message.textContent).toMatch(/^Key v: refused, .*must be at most 1000000; kept /);
+  });
 });
