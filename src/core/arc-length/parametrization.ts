@@ -53,8 +53,13 @@
  * s outside [0, L] and u outside [0, 1] are clamped (three.js returns NaN past the end).
  * NaN or ±Infinity raise a RangeError.
  *
+ * Speed samples: for Bézier curves of degree ≤ 3 and uniform piecewise cubics (Catmull-Rom,
+ * Hermite) P′ and P″ are evaluated in line from the curve's own coefficients (hodograph.ts), the
+ * same polynomials without a call through the Curve interface; other curves are called.
+ *
  * Files (parametrization/): cell-model.ts (the cell layout as named offsets, kinds, S and the
  * guess polynomials), speed-model.ts (the model matrices), build.ts (the adaptive build),
+ * hodograph.ts (the in-line P′ and P″),
  * first-guess.ts (the query's first guess and its Newton steps), cusps.ts (cusp detection and the
  * query next to one), query.ts (the table and its queries).
  */

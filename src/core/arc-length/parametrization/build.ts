@@ -32,6 +32,7 @@ import {
 } from './cell-model';
 import { cuspPlausible, locateCellCusp } from './cusps';
 import { appendFirstGuess } from './first-guess';
+import { hodographOf, type Hodograph } from './hodograph';
 import {
   END_PIN as IMPORTED_END_PIN,
   ESTIMATE_ROWS as IMPORTED_ESTIMATE_ROWS,
@@ -51,7 +52,7 @@ import {
 const LEAN_RATIO = 4;
 
 // Module-local copies of the layout and model constants: V8 reads an imported binding through
-// its module cell on every use, a local const it folds (measured: a fifth of a build).
+// its module cell on every use, a local const it folds (measured: 10–30 % of a build).
 const CELL_END = IMPORTED_CELL_END;
 const CELL_INVERSE_LENGTH = IMPORTED_CELL_INVERSE_LENGTH;
 const CELL_KIND = IMPORTED_CELL_KIND;
@@ -179,7 +180,11 @@ class Builder {
     private readonly maxDepth: number,
   ) {
     this.threshold = ACCEPT_FACTOR * tolerance;
+    this.hodograph = hodographOf(curve);
   }
+
+  /** P′ from the curve's own coefficients where it has the form (hodograph.ts), else null. */
+  private readonly hodograph: Hodograph | null;
 
   /** The Gauss sum Σ wᵢ f(xᵢ) of the cell `fit` last saw (its length over r). */
   private gaussSum = 0;
@@ -296,7 +301,10 @@ class Builder {
   private node(u: number, fromLeft: boolean, width: number): Node {
     this.firstDerivatives += 1;
     this.secondDerivatives += 1;
-    return nodeAt(this.curve, u, fromLeft, width);
+    const hodograph = this.hodograph;
+    return hodograph !== null
+      ? hodograph.node(u, fromLeft)
+      : nodeAt(this.curve, u, fromLeft, width);
   }
 
   /** The Gauss node speeds of [a, b] into `out`; returns the Gauss length. */
@@ -305,11 +313,20 @@ class Builder {
     const radius = 0.5 * (b - a);
     const weights = GAUSS.weights;
     let sum = 0;
-    for (let i = 0; i < NODE_COUNT; i++) {
-      const d = this.curve.firstDerivative(middle + radius * (NODES[i] as number));
-      const v = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      out[offset + i] = v;
-      sum += (weights[i] as number) * v;
+    const hodograph = this.hodograph;
+    if (hodograph !== null) {
+      for (let i = 0; i < NODE_COUNT; i++) {
+        const v = hodograph.speed(middle + radius * (NODES[i] as number));
+        out[offset + i] = v;
+        sum += (weights[i] as number) * v;
+      }
+    } else {
+      for (let i = 0; i < NODE_COUNT; i++) {
+        const d = this.curve.firstDerivative(middle + radius * (NODES[i] as number));
+        const v = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        out[offset + i] = v;
+        sum += (weights[i] as number) * v;
+      }
     }
     this.firstDerivatives += NODE_COUNT;
     return radius * sum;

@@ -20,7 +20,7 @@ import {
 import { cuspGuess } from './first-guess';
 
 // Module-local copies of the layout and model constants: V8 reads an imported binding through
-// its module cell on every use, a local const it folds (measured: a fifth of a build).
+// its module cell on every use, a local const it folds (measured: 10–30 % of a build).
 const CELL_GUESS = IMPORTED_CELL_GUESS;
 const CELL_S = IMPORTED_CELL_S;
 const CUSP_AT_END = IMPORTED_CUSP_AT_END;

@@ -36,7 +36,7 @@ export const cuspGuess = (
 ): number => evaluateGuess(guess, o, Math.sqrt(atStart ? sigma : 1 - sigma));
 
 // Module-local copies of the layout and model constants: V8 reads an imported binding through
-// its module cell on every use, a local const it folds (measured: a fifth of a build).
+// its module cell on every use, a local const it folds (measured: 10–30 % of a build).
 const CELL_GUESS = IMPORTED_CELL_GUESS;
 const CELL_LENGTH = IMPORTED_CELL_LENGTH;
 const CELL_NOISE = IMPORTED_CELL_NOISE;

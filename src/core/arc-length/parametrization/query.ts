@@ -35,7 +35,7 @@ import { solveNearCusp } from './cusps';
 import { cuspGuess } from './first-guess';
 
 // Module-local copies of the layout and model constants: V8 reads an imported binding through
-// its module cell on every use, a local const it folds (measured: a fifth of a build).
+// its module cell on every use, a local const it folds (measured: 10–30 % of a build).
 const CELL_END = IMPORTED_CELL_END;
 const CELL_GUESS = IMPORTED_CELL_GUESS;
 const CELL_INVERSE_LENGTH = IMPORTED_CELL_INVERSE_LENGTH;
