@@ -4,6 +4,7 @@
  * cusps, stationary pieces skipped; each accepted cell written into one array of doubles in the
  * layout of cell-model.ts.
  */
+import type { BezierCurve } from '../../curves/bezier';
 import type { Curve } from '../../curves/curve';
 import { RELATIVE_SPEED_ZERO } from '../../tolerance';
 import {
@@ -86,6 +87,12 @@ const PAIRS = IMPORTED_PAIRS;
 const LEAN_SPLIT = 1 / 3;
 /** Cells per piece between breakpoints to start from (a smooth cubic needs about 4). */
 const INITIAL_CELLS = 4;
+/**
+ * The same for a quadratic Bézier: its speed √(c₀ + c₁u + c₂u²) turns in one place, where the
+ * degree-10 model needs cells of about ⅙ (4 equal cells fail there and are split, at the price of
+ * the failed fits: measured 63 evaluations and 8 fits against 49 and 6).
+ */
+const QUADRATIC_INITIAL_CELLS = 6;
 /** A cell is accepted when the estimate is at most this many times the tolerance. */
 const ACCEPT_FACTOR = 3;
 /**
@@ -199,7 +206,12 @@ class Builder {
     // whole (it is cut at the cusp first; its trapezoid length stands in for the scale).
     const breakpoints = this.curve.breakpoints;
     const pieceCount = breakpoints.length - 1;
-    const perPiece = pieceCount <= 1 ? INITIAL_CELLS : INITIAL_CELLS / 2;
+    const perPiece =
+      pieceCount > 1
+        ? INITIAL_CELLS / 2
+        : (this.curve as Partial<BezierCurve>).degree === 2
+          ? QUADRATIC_INITIAL_CELLS
+          : INITIAL_CELLS;
     const count = Math.max(pieceCount, 0) * perPiece;
     if (PIECE_SCRATCH.length < NODE_COUNT * count) {
       PIECE_SCRATCH = zeros(2 * NODE_COUNT * count);
