@@ -41,6 +41,8 @@ export {
 } from './rotation-matrix';
 export { fromUnitVectors } from './unit-vectors';
 export { rotateVector } from './rotate-vector';
+export { facingRotation } from './facing-rotation';
+export { angleFrom, rotationVector } from './rotation-vector';
 export { angleBetween } from './angle-between';
 export { exp, expPure, log, logUnit, power } from './exp-log';
 export { angularVelocity } from './angular-velocity';
