@@ -31,8 +31,8 @@ export interface MeasuredShape {
  * Measure a shape. A Bézier path gets the core's arc-length parametrization. A polyline's arc
  * length is exactly the running sum of its edge lengths, so u(s) is found by binary search over
  * those sums and a linear step inside the edge — the same function the parametrization computes
- * for a polyline (tested to 1e-12), without its per-cell speed models (a 1,000-vertex polyline
- * measures in ~0.05 ms instead of tens of ms).
+ * for a polyline (tested to 1e-12), without its per-cell speed models (which for a
+ * 1,000-vertex polyline would be built on 1,000 cells).
  */
 export function measureShape(shape: KeyShape): MeasuredShape {
   if (shape.kind === 'polyline' || shape.points.length < 2) return measurePolyline(shape);

@@ -13,8 +13,8 @@
  *
  * Bounded work: all work (statements, repeat iterations, expression nodes, samples) counts
  * against `STEP_BUDGET`; a script that would exceed it is rejected with an error at the place
- * where it ran out, so every compile ends within a few milliseconds. The same script always
- * gives the same result (no clock, no randomness).
+ * where it ran out (the runaway `repeat 1000 { repeat 1000 { … } }` stops after 100,000
+ * steps). The same script always gives the same result (no clock, no randomness).
  */
 import type { SyntaxNode, Tree } from '@lezer/common';
 import {

@@ -56,6 +56,15 @@ describe('compileScript: follow and speed', () => {
     }
     expect(speed.position(100 / 120)).toBeCloseTo(1, 12);
     expect(result.statements[0]!.note).toMatch(/speed keys/);
+    // The deviation the docs quote: 1.2e-7 of the path.
+    let deviation = 0;
+    for (let f = 0; f <= 80; f += 0.25) {
+      deviation = Math.max(
+        deviation,
+        Math.abs(speed.position(f / 120) - easeSine.position(f / 80)),
+      );
+    }
+    expect(deviation).toBeLessThan(2e-7);
   });
 
   it('reproduces a parabolic ease on a sub-span exactly with Hermite keys at its breakpoints', () => {
