@@ -1,4 +1,5 @@
-// The link follows the scene; a scene the schema refuses is reported and never written.
+// The link follows the scene; a scene the schema refuses never becomes the scene, so the link
+// never disagrees with the screen.
 import { afterEach, describe, expect, it } from 'vitest';
 import { startSharing, type Sharing } from '../../../src/app/sharing';
 import { decodeScene } from '../../../src/sim/codec';
@@ -39,12 +40,15 @@ describe('sharing', () => {
     expect((await sceneInHash())?.title).toBe('Edited');
   });
 
-  it('reports a scene the schema refuses and keeps the previous link', async () => {
-    const { store, notices, sharing } = await start();
+  it('refuses a scene the schema refuses and keeps the link on the scene shown', async () => {
+    const { store, sharing } = await start();
     const before = location.hash;
-    store.update((s) => ({ ...s, timeline: { ...s.timeline, fps: Number.NaN } }));
+    const shown = store.scene;
+    const result = store.update((s) => ({ ...s, timeline: { ...s.timeline, fps: Number.NaN } }));
+    expect(result).toMatchObject({ ok: false, path: 'timeline.fps' });
+    expect(store.scene).toBe(shown);
     await sharing.link();
     expect(location.hash).toBe(before);
-    expect(notices.errors.some((m) => /cannot be shared/.test(m) && /fps/.test(m))).toBe(true);
+    expect((await sceneInHash())?.timeline.fps).toBe(shown.timeline.fps);
   });
 });
