@@ -119,28 +119,19 @@ export async function startApp(
 
   // Title and legend over the canvas: text only (a title may come from anyone's link).
   const title = element('p', { className: 'overlay__title' });
+  // Swatch colours through the CSSOM (style.setProperty): a style="…" attribute would need
+  // 'unsafe-inline' in the page's style-src (vite.config.ts).
+  const swatch = (color: string): HTMLElement => {
+    const node = element('span', { className: 'legend__swatch' });
+    node.style.setProperty('background-color', color);
+    return node;
+  };
   const legend = element('ul', {
     className: 'legend',
     attributes: { 'aria-label': 'Legend' },
     children: [
-      element('li', {
-        children: [
-          element('span', {
-            className: 'legend__swatch',
-            attributes: { style: `background:${EQUAL_U_COLOR}` },
-          }),
-          'equal Δu (parameter)',
-        ],
-      }),
-      element('li', {
-        children: [
-          element('span', {
-            className: 'legend__swatch',
-            attributes: { style: `background:${EQUAL_S_COLOR}` },
-          }),
-          'equal Δs (arc length)',
-        ],
-      }),
+      element('li', { children: [swatch(EQUAL_U_COLOR), 'equal Δu (parameter)'] }),
+      element('li', { children: [swatch(EQUAL_S_COLOR), 'equal Δs (arc length)'] }),
     ],
   });
   viewportSlot.append(element('div', { className: 'overlay', children: [title, legend] }));
@@ -161,6 +152,23 @@ export async function startApp(
 
   const notify = (message: string, kind: 'info' | 'error' = 'info'): void =>
     kind === 'error' ? notices.error(message) : notices.info(message);
+
+  // Every refused edit (sim/store.ts, the one gate) is said somewhere. The field that made it
+  // shows it (ui/fields/number-field.ts, the toolbar's curve type); the store calls this before
+  // that field has written it, so look a microtask later, when the edit's handler has run, and
+  // show a banner only if no message on the page outside the notices already carries the text.
+  const refusalShownOnPage = (message: string): boolean => {
+    for (const node of root.querySelectorAll('[role="status"], [role="alert"]')) {
+      if (notices.element.contains(node)) continue;
+      if (node.textContent?.includes(message)) return true;
+    }
+    return false;
+  };
+  store.subscribeRefusals((refusal) =>
+    queueMicrotask(() => {
+      if (!refusalShownOnPage(refusal.message)) notices.error(refusal.message);
+    }),
+  );
 
   const context: AppContext = {
     store,

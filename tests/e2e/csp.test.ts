@@ -49,10 +49,10 @@ describe('Content-Security-Policy of the production build', () => {
     expect(html).toContain('http-equiv="Content-Security-Policy"');
     expect(CONTENT_SECURITY_POLICY).toContain("script-src 'self'");
     expect(CONTENT_SECURITY_POLICY).toMatch(/script-src 'self'(;|$)/);
-    // Inline styles only (two <style> elements and the legend's style attributes, see
-    // vite.config.ts); nothing unsafe for scripts.
-    expect(CONTENT_SECURITY_POLICY).toContain("style-src 'self' 'unsafe-inline'");
-    expect(CONTENT_SECURITY_POLICY.match(/unsafe/g)).toHaveLength(1);
+    // Styles are files of the build too (run-time styling goes through the CSSOM, see
+    // vite.config.ts): nothing unsafe anywhere.
+    expect(CONTENT_SECURITY_POLICY).toMatch(/style-src 'self'(;|$)/);
+    expect(CONTENT_SECURITY_POLICY).not.toMatch(/unsafe/);
     const content = await page.evaluate(
       () =>
         document
@@ -81,6 +81,36 @@ describe('Content-Security-Policy of the production build', () => {
     await page.waitForTimeout(300);
     expect(await violations()).toEqual([]);
     expect(consoleErrors.filter((text) => /Content Security Policy/i.test(text))).toEqual([]);
+  });
+
+  it('styles: a <style> element is refused, a constructed sheet adopted by a shadow root applies', async () => {
+    const result = await page.evaluate(async () => {
+      const styled = document.createElement('p');
+      styled.className = 'csp-probe';
+      document.body.append(styled);
+      const style = document.createElement('style');
+      style.textContent = '.csp-probe { margin-left: 13px; }';
+      document.head.append(style);
+      // What CodeMirror's style-mod does in a shadow root (vite.config.ts).
+      const host = document.createElement('div');
+      document.body.append(host);
+      const shadow = host.attachShadow({ mode: 'open' });
+      const inner = document.createElement('p');
+      inner.className = 'csp-probe';
+      shadow.append(inner);
+      const sheet = new CSSStyleSheet();
+      sheet.replaceSync('.csp-probe { margin-left: 17px; }');
+      shadow.adoptedStyleSheets = [sheet];
+      await new Promise((resolve) => setTimeout(resolve, 100));
+      const margins = [getComputedStyle(styled).marginLeft, getComputedStyle(inner).marginLeft];
+      style.remove();
+      styled.remove();
+      host.remove();
+      return margins;
+    });
+    expect(result).toEqual(['0px', '17px']);
+    const seen = await violations();
+    expect(seen.some((v) => v.directive === 'style-src-elem' && v.blocked === 'inline')).toBe(true);
   });
 
   it('is in force: an inline script injected into the page does not run and is reported', async () => {
