@@ -29,6 +29,8 @@ import type {
   Timeline,
 } from './scene';
 import { timelinePosition } from './timeline';
+import { framedOrientation } from './frames/evaluate';
+import type { FrameModeStatus } from '../core/frames';
 
 export interface OrientationGhosts {
   readonly lerp: Quaternion;
@@ -59,6 +61,15 @@ export interface EvaluatedObject {
    * (lerp's not normalized: it leaves the unit sphere, which is the point of showing it).
    */
   readonly ghosts: OrientationGhosts | null;
+  /**
+   * With a frame mode (`object.frame`, orientation mode 'tangent'): the core's status there and
+   * the bank and tilt in degrees; absent for the original facing and for keys.
+   */
+  readonly framing?: {
+    readonly status: FrameModeStatus;
+    readonly bankDegrees: number;
+    readonly tiltDegrees: number;
+  };
 }
 
 export interface EvaluatedScene {
@@ -164,6 +175,11 @@ function evaluateAt(
   const u = parameterAt(measure, s);
   const tangent = tangentAt(spec, u);
   const duration = timeline.frames / timeline.fps;
+  const speed = (ease.velocity(time) * measure.length) / duration;
+  const framed =
+    object.frame !== undefined && object.orientation.mode === 'tangent'
+      ? framedOrientation(spec, object.frame, s, speed, frame)
+      : null;
   return {
     id: object.id,
     curveId: object.curveId,
@@ -173,9 +189,18 @@ function evaluateAt(
     u,
     position: curve.point(u),
     tangent,
-    speed: (ease.velocity(time) * measure.length) / duration,
-    orientation: orientationAt(object.orientation, frame, tangent),
+    speed,
+    orientation: framed?.orientation ?? orientationAt(object.orientation, frame, tangent),
     ghosts: ghostsAt(object.orientation, frame),
+    ...(framed === null
+      ? {}
+      : {
+          framing: {
+            status: framed.status,
+            bankDegrees: framed.bankDegrees,
+            tiltDegrees: framed.tiltDegrees,
+          },
+        }),
   };
 }
 

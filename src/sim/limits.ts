@@ -88,6 +88,54 @@ export const SCENE_LIMITS = {
    * may hold is the fit's samples (2,000); a longer one is refused before JSON.parse builds it.
    */
   listItems: 2000,
+  // ---- frames and cameras (issue 10) ----
+  /**
+   * Cameras of a scene. Each is evaluated every frame (one COI and one frame) and drawn as a
+   * frustum; only one view is rendered at a time, so the count bounds evaluation and drawing,
+   * not rendering. Eight covers every comparison the lecture makes (three COI modes side by side).
+   */
+  cameras: 8,
+  /** Tilt keys of one object: a roll curve needs a handful; 100 keeps a link small. */
+  tiltKeys: 100,
+  /**
+   * Equal arc-length steps of one frame-lab method. Laying the four methods along a
+   * 1,000-point Catmull-Rom at 1,024 steps each took ~25 ms in Node on this machine (sampling
+   * P, P', P'' dominates); the default is 128.
+   */
+  frameLabSteps: 1024,
+  /** Points averaged by a barycenter COI: each is one u(s) query per frame. */
+  barycenterPoints: 32,
+  /** Field of view of a camera, degrees (a pinhole camera between a long lens and a fisheye). */
+  fovMin: 5,
+  fovMax: 150,
+  /** Damping time (seconds to close 99% of the offset): longer than any timeline is pointless. */
+  dampingMax: 60,
+  // ---- captured motion and surfaces (issue 11) ----
+  /**
+   * Samples of a capture kept in the scene (imported or recorded). 2,000 is the pre-scan's list
+   * cap (listItems), so a scene file holding them opens again; a link carries at most 1,000
+   * (sim/capture CAPTURE_LINK_SAMPLE_LIMIT), beyond which the panel offers the scene as a file.
+   * Smoothing 2,000 samples: three-point ~30 ms, Gaussian ~55 ms, B-spline (40 control points)
+   * ~0.6 s on this machine under load (npx tsx, 2 cores at load ~15): the B-spline row is the
+   * slow one.
+   */
+  captureSamples: 2000,
+  /** Generated samples (rate × duration + 1): the same budget as kept samples. */
+  generatedSamples: 2000,
+  /** Smoothers compared at once: each is a line in 3D, a row and a plot series. */
+  smoothers: 6,
+  /** Characters of a surface formula (it travels in the link). */
+  expressionCharacters: 200,
+  /** Hills of a 'hills' surface (each is one Gaussian per height evaluation). */
+  hills: 8,
+  /**
+   * Grid vertices per side for the greedy walk and the heat geodesic. surfacePaths on two hills
+   * took 0.3–0.5 s at 32, 48 and 64 per side on this machine under load (the RK4 descent and
+   * plane cut are a fixed part of it); the panel uses 48, computed in the heavy-work worker.
+   */
+  surfaceGrid: 48,
+  /** Half-size of a surface's ground rectangle (|x|, |z| at most this). */
+  surfaceExtent: 50,
 } as const;
 
 export type SceneLimits = typeof SCENE_LIMITS;

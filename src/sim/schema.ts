@@ -18,6 +18,12 @@ import * as v from 'valibot';
 import type { Scene } from './scene';
 import { SCENE_VERSION } from './scene';
 import { canBeSingleBezier, SCENE_LIMITS } from './limits';
+import { keyframesSchema } from './inbetween/schema';
+import { ScriptSpecSchema } from './script/schema';
+import { FrameLabSpecSchema, FrameSpecSchema } from './frames/schema';
+import { cameraReferenceIssues, cameraSpecSchema } from './camera/schema';
+import { CaptureSpecSchema } from './capture/schema';
+import { SurfaceSceneSchema } from './surface/schema';
 
 /** Caps of every count and range in a scene, with their reasons: limits.ts. */
 export { SCENE_LIMITS } from './limits';
@@ -282,6 +288,7 @@ export const MovingObjectSchema = v.pipe(
     speed: SpeedSpecSchema,
     orientation: OrientationSpecSchema,
     trail: boolean,
+    frame: v.optional(FrameSpecSchema),
   }),
   v.readonly(),
 );
@@ -396,6 +403,12 @@ const sceneSchemaOf = (
       timeline: TimelineSchema,
       view: ViewSpecSchema,
       fit: v.nullable(fit),
+      keyframes: v.optional(v.nullable(keyframesSchema(SpeedSpecSchema))),
+      script: v.optional(v.nullable(ScriptSpecSchema)),
+      cameras: v.optional(list(cameraSpecSchema(SpeedSpecSchema), L.cameras, 'cameras')),
+      frameLab: v.optional(v.nullable(FrameLabSpecSchema)),
+      capture: v.optional(v.nullable(CaptureSpecSchema)),
+      surface: v.optional(v.nullable(SurfaceSceneSchema)),
     }),
     v.rawCheck(({ dataset, addIssue }) => {
       if (!dataset.typed) return;
@@ -431,6 +444,18 @@ const sceneSchemaOf = (
           });
         }
       });
+      for (const issue of cameraReferenceIssues(scene)) {
+        let node: unknown = scene;
+        const path = issue.keys.map((key) => {
+          const item =
+            typeof key === 'number'
+              ? arrayItem(node as readonly unknown[], key)
+              : objectItem(node as object, key);
+          node = item.value;
+          return item;
+        });
+        addIssue({ message: issue.message, path: path as [PathItem, ...PathItem[]] });
+      }
     }),
     v.readonly(),
   );
@@ -551,6 +576,7 @@ export function precheckCounts(value: unknown): ValidationIssue | null {
         `${keys}; more would take too long to evaluate)`,
     };
   }
+  if (lengthOf(field(value, 'cameras')) > L.cameras) return over('cameras', L.cameras, 'cameras');
   const samples = lengthOf(field(field(value, 'fit'), 'samples'));
   if (samples > L.fitSamples) return over('fit.samples', L.fitSamples, 'samples');
   return null;
