@@ -14,16 +14,25 @@
  *   fix; "Pin here" puts a key at the current frame (the distance–time curve goes through every
  *   pin), and `pinPathPoint` lets the 3D view pin a point the user clicked on the path.
  *
- * Every change is a store commit: undoable, and part of the link.
+ * Every change is a store commit: undoable, and part of the link. What the panel shows and the
+ * spec each gesture gives are editor-model.ts and model.ts (plain TypeScript, tested in Node);
+ * this file builds the DOM and wires it.
  */
-import type { BackwardInterval } from '../../core/speed/backward-motion';
-import { formatCssEasing, parseCssEasing } from '../../core/speed/css-text';
-import type { DistanceTime } from '../../core/speed/distance-time';
 import { SPEED_PRESETS, type SpeedPreset } from '../../core/speed/presets';
-import type { MovingObject, Scene, SpeedKey, SpeedSpec } from '../../sim/scene';
 import { parameter } from '../../core/units';
 import { distanceTimeOf, parametrizationOf } from '../../sim/build-curve';
-import { SCENE_LIMITS } from '../../sim/schema';
+import type { MovingObject, Scene, SpeedSpec } from '../../sim/scene';
+import {
+  addKey,
+  asKeys,
+  deleteKey,
+  makeMonotone,
+  pinSpeedKey,
+  setKeyVelocity,
+  setTrail,
+  snapToFrame,
+  withSpeed,
+} from '../../sim/speed/edits';
 import type { CommitResult, SceneStore } from '../../sim/store';
 import type { AppContext, Panel } from '../context';
 import {
@@ -35,43 +44,28 @@ import {
   PANEL_BUTTON,
   PANEL_LABEL,
   setInputValue,
+  text,
 } from '../dom';
-import { createNumberField } from '../fields/number-field';
-import { createCssCopy } from './css-copy';
+import { createNumberField, type NumberField } from '../fields/number-field';
+import { createPlot, type HandleDragEvent, type Plot } from '../plot/plot';
+import { formatCssEasing } from '../../core/speed/css-text';
+import { createCssCopy, type CssCopy } from './css-copy';
 import {
-  describeSpeed,
-  sameSpeedSpec,
-  speedFacts,
-  unitScale,
-  UNIT_LABELS,
-  type VelocityUnit,
-} from './model';
-import { createPlot, type HandleDragEvent, type PlotHandle, type PlotPoint } from '../plot/plot';
-import { formatValue } from '../plot/ticks';
-import {
-  addKey,
-  asKeys,
-  backwardIntervals,
-  deleteKey,
-  makeMonotone,
-  moveKey,
-  pinSpeedKey,
-  resolvedVelocities,
-  sceneSpeedSpec,
-  setKeyVelocity,
-  snapToFrame,
-  withSpeed,
-} from '../../sim/speed/edits';
+  backwardWarning,
+  draggedSpec,
+  editorView,
+  importedCss,
+  keyFieldSpec,
+  keyOfHandle,
+  keyRowView,
+  linkedPoints,
+  presetScene,
+  pressedPresets,
+  SPEED_COLORS,
+  splitSpec,
+} from './editor-model';
+import { describeSpeed, speedFacts, UNIT_LABELS, type VelocityUnit } from './model';
 
-/** Length of a tangent handle in the editor's unit square (t and s both in [0, 1]). */
-const TANGENT_HANDLE_LENGTH = 0.08;
-/** Samples per plotted curve (plus both sides of every breakpoint). */
-const PLOT_SAMPLES = 240;
-const CURVE_COLOR = '#1f6feb';
-const KEY_COLOR = '#212529';
-const TANGENT_COLOR = '#ae3ec9';
-const SPLIT_COLOR = '#2f9e44';
-const BACKWARD_COLOR = '#d9480f';
 const DRAG_GESTURE = 'speed-editor-drag';
 
 /** L, the length of the object's path in scene units (0 when its curve is missing or empty). */
@@ -125,714 +119,576 @@ export function pinPathParameter(
   pinPathPoint(store, objectId, frame, s / parametrization.length);
 }
 
-/** Samples of f over [0, 1] with both sides of every breakpoint (a jump is drawn vertical). */
-function sampleTimes(breakpoints: readonly number[]): number[] {
-  const times: number[] = [];
-  for (let i = 0; i <= PLOT_SAMPLES; i++) times.push(i / PLOT_SAMPLES);
-  for (const b of breakpoints) {
-    if (b > 0) times.push(b - 1e-9);
-    times.push(b);
-  }
-  return times.filter((t) => t >= 0 && t <= 1).sort((a, b) => a - b);
+/** The panel's own state: not part of the scene. */
+interface PanelState {
+  selectedKey: number | null;
+  unit: VelocityUnit;
+  snap: boolean;
 }
 
-export function mountSpeedPanel(container: HTMLElement, context: AppContext): Panel {
+/** Every change the panel makes, each through the store (undoable, in the link). */
+function createEdits(context: AppContext, state: PanelState) {
   const store = context.store;
-  let selectedKey: number | null = null;
-  let unit: VelocityUnit = 'path-per-frame';
-  let snap = true;
+  const object = () => editedObject(store.scene, context);
+  const currentSpec = (): SpeedSpec | null => object()?.speed ?? null;
+  const frames = () => store.scene.timeline.frames;
+  const commit = (spec: SpeedSpec | null, coalesce?: string): CommitResult | undefined => {
+    const edited = object();
+    if (!edited || spec === null) return undefined;
+    return store.update((scene) => withSpeed(scene, edited.id, spec), coalesce ? { coalesce } : {});
+  };
+  return {
+    currentSpec,
+    commit,
+    applyPreset(preset: SpeedPreset): void {
+      const edited = object();
+      if (!edited) return;
+      state.selectedKey = null;
+      const result = presetScene(store.scene, edited.id, preset);
+      store.commit(result.scene);
+      if (result.notice !== null) context.notify(result.notice);
+    },
+    asKeys(): void {
+      const spec = currentSpec();
+      if (spec && spec.kind !== 'keys') commit(asKeys(spec));
+    },
+    setSplit(which: 't1' | 't2', frame: number): CommitResult | undefined {
+      const spec = currentSpec();
+      return spec ? commit(splitSpec(spec, which, frame, frames(), state.snap)) : undefined;
+    },
+    editSelectedKey(change: { frame?: number; s?: number; v?: number }): CommitResult | undefined {
+      const spec = currentSpec();
+      if (!spec) return undefined;
+      return commit(keyFieldSpec(spec, state.selectedKey, change, frames(), state.snap));
+    },
+    dragHandle(event: HandleDragEvent): void {
+      const spec = currentSpec();
+      if (!spec) return;
+      const F = frames();
+      if (event.phase !== 'start') {
+        const next = draggedSpec(spec, event.id, event.x / F, event.y, F, state.snap);
+        if (next?.selectedKey !== undefined) state.selectedKey = next.selectedKey;
+        if (next) commit(next.spec, DRAG_GESTURE);
+      }
+      if (event.phase === 'end') store.endGesture();
+    },
+    addKeyAt(x: number, y: number): void {
+      const spec = currentSpec();
+      if (!spec) return;
+      const F = frames();
+      const keyed = asKeys(spec);
+      const t = state.snap ? snapToFrame(x / F, F) : x / F;
+      const added = addKey(keyed.keys, t, y);
+      state.selectedKey = added.index;
+      commit({ ...keyed, keys: added.keys });
+    },
+    removeSelectedKey(): void {
+      const spec = currentSpec();
+      if (spec?.kind !== 'keys' || state.selectedKey === null) return;
+      const keys = deleteKey(spec.keys, state.selectedKey);
+      if (!keys) {
+        context.notify('A distance–time curve needs at least two keys', 'error');
+        return;
+      }
+      state.selectedKey = null;
+      commit({ ...spec, keys });
+    },
+    autoTangent(): void {
+      const spec = currentSpec();
+      if (spec?.kind !== 'keys' || state.selectedKey === null) return;
+      commit({ ...spec, keys: setKeyVelocity(spec.keys, state.selectedKey, null) });
+    },
+    setMonotone(on: boolean): void {
+      const spec = currentSpec();
+      if (spec?.kind === 'keys') commit({ ...spec, monotone: on });
+    },
+    makeMonotone(): void {
+      const spec = currentSpec();
+      if (spec?.kind === 'keys') commit(makeMonotone(spec));
+    },
+    setTrail(on: boolean): void {
+      const edited = object();
+      if (edited) store.update((scene) => setTrail(scene, edited.id, on));
+    },
+    pinHere(): void {
+      const edited = object();
+      if (!edited) return;
+      const F = frames();
+      const frame = state.snap ? Math.round(context.getFrame()) : context.getFrame();
+      const ease = distanceTimeOf(edited.speed);
+      const fraction = ease.position(Math.min(1, Math.max(0, frame / F)));
+      store.update((scene) => pinSpeedKey(scene, edited.id, frame, fraction));
+      const spec = currentSpec();
+      if (spec?.kind === 'keys')
+        state.selectedKey = spec.keys.findIndex((k) => k.t === Math.min(1, frame / F));
+    },
+  };
+}
 
-  const root = element('section', { className: 'ml-panel ml-speed-panel' });
-  root.setAttribute('aria-label', 'Speed: the distance–time curve');
-  const heading = element('p', { className: 'ml-note' });
-  const empty = element('p', {
-    text: 'No moving object in the scene: add one to shape its speed.',
+type Edits = ReturnType<typeof createEdits>;
+
+function buildPresets(edits: Edits) {
+  const row = element('div', {
+    className: 'ml-row',
+    attributes: { role: 'group', 'aria-label': 'Distance–time function' },
   });
-
-  // Presets.
-  const presetRow = element('div', { className: 'ml-row' });
-  presetRow.setAttribute('role', 'group');
-  presetRow.setAttribute('aria-label', 'Distance–time function');
-  const presetButtons = new Map<string, HTMLButtonElement>();
+  const buttons = new Map<string, HTMLButtonElement>();
   for (const preset of SPEED_PRESETS) {
-    const node = button(preset.name, preset.description, () => applyPreset(preset), PANEL_BUTTON);
+    const node = button(
+      preset.name,
+      preset.description,
+      () => edits.applyPreset(preset),
+      PANEL_BUTTON,
+    );
     node.dataset.preset = preset.id;
-    presetButtons.set(preset.id, node);
-    presetRow.append(node);
+    buttons.set(preset.id, node);
+    row.append(node);
   }
   const asKeysButton = button(
     'Edit as keys',
     'Turn the current function into keys ⟨t, s, v⟩ you can drag',
-    () => {
-      const spec = currentSpec();
-      if (spec && spec.kind !== 'keys') commit(asKeys(spec));
-    },
+    () => edits.asKeys(),
     PANEL_BUTTON,
   );
   asKeysButton.dataset.preset = 'as-keys';
-  presetRow.append(asKeysButton);
+  row.append(asKeysButton);
+  return { row, buttons, asKeysButton };
+}
 
-  // Split times (sine-cruise, parabolic).
-  const splitRow = element('div', { className: 'ml-row' });
-  const t1Field = createNumberField({
+function buildSplitRow(edits: Edits) {
+  const t1 = createNumberField({
     label: 't₁ (frame)',
     quantity: 't₁',
     field: 't1',
     min: 0,
-    apply: (value) => setSplit('t1', value),
+    apply: (value) => edits.setSplit('t1', value),
   });
-  const t2Field = createNumberField({
+  const t2 = createNumberField({
     label: 't₂ (frame)',
     quantity: 't₂',
     field: 't2',
     min: 0,
-    apply: (value) => setSplit('t2', value),
+    apply: (value) => edits.setSplit('t2', value),
   });
-  splitRow.append(t1Field.element, t2Field.element);
+  const row = element('div', { className: 'ml-row', children: [t1.element, t2.element] });
+  return { row, t1, t2 };
+}
 
-  // CSS import / export.
-  const cssRow = element('div', { className: 'ml-row' });
-  const cssText = element('input');
-  cssText.type = 'text';
-  cssText.spellcheck = false;
-  cssText.dataset.field = 'css';
-  const cssError = element('p', { className: 'ml-error' });
-  cssError.setAttribute('role', 'alert');
-  const importCss = () => {
-    const parsed = parseCssEasing(cssText.value.trim().replace(/;$/, ''));
-    if (!parsed.ok) {
-      cssError.textContent = parsed.message;
-      return;
-    }
-    if (
-      Math.abs(parsed.points.y1) > SCENE_LIMITS.cssBezierY ||
-      Math.abs(parsed.points.y2) > SCENE_LIMITS.cssBezierY
-    ) {
-      cssError.textContent = `y1 and y2 must lie in [−${SCENE_LIMITS.cssBezierY}, ${SCENE_LIMITS.cssBezierY}]`;
-      return;
-    }
-    cssError.textContent = '';
-    commit({ kind: 'css', ...parsed.points });
+function buildCssRow(edits: Edits, context: AppContext) {
+  const input = element('input', {
+    attributes: { type: 'text', spellcheck: 'false' },
+    data: { field: 'css' },
+  });
+  const error = element('p', { className: 'ml-error', attributes: { role: 'alert' } });
+  const importCss = (): void => {
+    const imported = importedCss(input.value);
+    error.textContent = imported.ok ? '' : imported.message;
+    if (imported.ok) edits.commit(imported.spec);
   };
-  cssText.addEventListener('keydown', (event) => {
+  input.addEventListener('keydown', (event) => {
     if (event.key === 'Enter') importCss();
   });
-  const copyCss = button(
-    'Copy CSS',
-    '',
-    () => {
-      void navigator.clipboard
-        ?.writeText(cssText.value)
-        .then(() => context.notify(`Copied ${cssText.value}`))
-        .catch(() => context.notify('Could not copy: select the text and copy it', 'error'));
-    },
-    PANEL_BUTTON,
-  );
-  cssRow.append(
-    labelled('CSS', cssText, PANEL_LABEL),
-    button('Import', '', importCss, PANEL_BUTTON),
-    copyCss,
-  );
+  const copy = (): void => {
+    void navigator.clipboard
+      ?.writeText(input.value)
+      .then(() => context.notify(`Copied ${input.value}`))
+      .catch(() => context.notify('Could not copy: select the text and copy it', 'error'));
+  };
+  const row = element('div', {
+    className: 'ml-row',
+    children: [
+      labelled('CSS', input, PANEL_LABEL),
+      button('Import', '', importCss, PANEL_BUTTON),
+      button('Copy CSS', '', copy, PANEL_BUTTON),
+    ],
+  });
+  return { row, input, error };
+}
 
-  // The editor.
-  const editorHost = element('div');
-  const editor = createPlot(editorHost, {
+function buildEditor(edits: Edits, state: PanelState, schedule: () => void) {
+  const host = element('div');
+  const plot = createPlot(host, {
     title: 'Distance–time curve s(t)',
     x: { label: 't', unit: 'frames' },
     y: { label: 's', unit: 'fraction of the path' },
     height: 220,
-    onHandleDrag: (event) => dragHandle(event),
+    onHandleDrag: (event) => edits.dragHandle(event),
     onHandleSelect: (id) => {
-      const match = id === null ? null : /^key-(\d+)$/.exec(id);
-      if (id === null || match) selectedKey = match ? Number(match[1]) : null;
-      if (id !== null && /^tangent-(\d+)$/.test(id)) selectedKey = Number(id.slice(8));
-      draw.schedule();
+      // A key or its tangent selects that key; nothing selects none; t₁, t₂, p₁, p₂ keep it.
+      const key = id === null ? null : keyOfHandle(id);
+      if (id === null || key !== null) state.selectedKey = key;
+      schedule();
     },
-    onDoubleClick: (x, y) => addKeyAt(x, y),
+    onDoubleClick: (x, y) => edits.addKeyAt(x, y),
     onKeyDown: (event) => {
-      if ((event.key === 'Delete' || event.key === 'Backspace') && selectedKey !== null) {
+      if ((event.key === 'Delete' || event.key === 'Backspace') && state.selectedKey !== null) {
         event.preventDefault();
-        removeSelectedKey();
+        edits.removeSelectedKey();
       }
     },
   });
+  return { host, plot };
+}
 
-  // Key tools.
-  const toolRow = element('div', { className: 'ml-row' });
+function buildTools(edits: Edits, state: PanelState) {
   const snapBox = checkbox((checked) => {
-    snap = checked;
+    state.snap = checked;
   });
   snapBox.checked = true;
-  const monotoneBox = checkbox((checked) => {
-    const spec = currentSpec();
-    if (spec?.kind === 'keys') commit({ ...spec, monotone: checked });
-  });
+  const monotoneBox = checkbox((checked) => edits.setMonotone(checked));
   const deleteButton = button(
     'Delete key',
     'Delete the selected key',
-    () => removeSelectedKey(),
+    () => edits.removeSelectedKey(),
     PANEL_BUTTON,
   );
   const autoButton = button(
     'Auto tangent',
     'Let the curve choose the velocity at the selected key',
-    () => {
-      const spec = currentSpec();
-      if (spec?.kind !== 'keys' || selectedKey === null) return;
-      commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, null) });
-    },
+    () => edits.autoTangent(),
     PANEL_BUTTON,
   );
   const pinButton = button(
     'Pin here',
     'Add a key at the current frame at the object’s current distance',
-    () => pinHere(),
+    () => edits.pinHere(),
     PANEL_BUTTON,
   );
-  toolRow.append(
-    labelled('Snap to frames', snapBox, PANEL_LABEL),
-    labelled('Keep monotone', monotoneBox, PANEL_LABEL),
-    deleteButton,
-    autoButton,
-    pinButton,
-  );
+  const row = element('div', {
+    className: 'ml-row',
+    children: [
+      labelled('Snap to frames', snapBox, PANEL_LABEL),
+      labelled('Keep monotone', monotoneBox, PANEL_LABEL),
+      deleteButton,
+      autoButton,
+      pinButton,
+    ],
+  });
+  return { row, monotoneBox, deleteButton, autoButton };
+}
 
-  // Numeric entry of the selected key.
-  const keyRow = element('div', { className: 'ml-row' });
-  const keyLabel = element('span');
-  const keyFrame = createNumberField({
+function buildKeyRow(edits: Edits) {
+  const label = element('span');
+  const frame = createNumberField({
     label: 'frame',
     quantity: 'Key frame',
     field: 'key-frame',
     min: 0,
-    apply: (value) => editSelectedKey({ frame: value }),
+    apply: (value) => edits.editSelectedKey({ frame: value }),
   });
-  const keyDistance = createNumberField({
+  const distance = createNumberField({
     label: 's',
     quantity: 'Key s',
     field: 'key-s',
     min: 0,
     max: 1,
-    apply: (value) => editSelectedKey({ s: value }),
+    apply: (value) => edits.editSelectedKey({ s: value }),
   });
-  const keyVelocity = createNumberField({
+  const velocity = createNumberField({
     label: 'v (path / timeline)',
     quantity: 'Key v',
     field: 'key-v',
-    apply: (value) => editSelectedKey({ v: value }),
+    apply: (value) => edits.editSelectedKey({ v: value }),
   });
-  keyRow.append(keyLabel, keyFrame.element, keyDistance.element, keyVelocity.element);
+  const row = element('div', {
+    className: 'ml-row',
+    children: [label, frame.element, distance.element, velocity.element],
+  });
+  return { row, label, frame, distance, velocity };
+}
 
-  // Warning and fix.
-  const warning = element('div', { className: 'ml-warning' });
-  warning.setAttribute('role', 'status');
-  warning.setAttribute('aria-live', 'polite');
-  const warningText = element('span');
-  const fixButton = button(
+function buildWarning(edits: Edits) {
+  const box = element('div', {
+    className: 'ml-warning',
+    attributes: { role: 'status', 'aria-live': 'polite' },
+  });
+  const message = element('span');
+  const fix = button(
     'Make monotone',
-    '',
-    () => {
-      const spec = currentSpec();
-      if (spec?.kind === 'keys') commit(makeMonotone(spec));
-    },
+    'Fritsch–Carlson: shrink the tangents so the curve never goes back',
+    () => edits.makeMonotone(),
     PANEL_BUTTON,
   );
-  fixButton.title = 'Fritsch–Carlson: shrink the tangents so the curve never goes back';
+  return { box, message, fix };
+}
 
-  // Linked plots.
-  const unitRow = element('div', { className: 'ml-row' });
+function buildLinked(edits: Edits, state: PanelState, schedule: () => void) {
   const unitSelect = element('select');
   for (const [value, labels] of Object.entries(UNIT_LABELS)) {
-    const option = element('option', { text: `${labels.v}, ${labels.a}` });
-    option.value = value;
-    unitSelect.append(option);
+    unitSelect.append(
+      element('option', { text: `${labels.v}, ${labels.a}`, attributes: { value } }),
+    );
   }
   unitSelect.addEventListener('change', () => {
-    unit = unitSelect.value as VelocityUnit;
-    draw.schedule();
+    state.unit = unitSelect.value as VelocityUnit;
+    schedule();
   });
-  const trailBox = checkbox((checked) => {
-    const object = editedObject(store.scene, context);
-    if (!object) return;
-    store.update((scene) => ({
-      ...scene,
-      objects: scene.objects.map((o) => (o.id === object.id ? { ...o, trail: checked } : o)),
-    }));
-  });
+  const trailBox = checkbox((checked) => edits.setTrail(checked));
   trailBox.dataset.field = 'trail';
-  unitRow.append(
-    labelled('Units', unitSelect, PANEL_LABEL),
-    labelled('Motion trail (a dot per frame)', trailBox, PANEL_LABEL),
-  );
-  const linkedHost = element('div');
-  const velocityPlot = createPlot(linkedHost, {
+  const unitRow = element('div', {
+    className: 'ml-row',
+    children: [
+      labelled('Units', unitSelect, PANEL_LABEL),
+      labelled('Motion trail (a dot per frame)', trailBox, PANEL_LABEL),
+    ],
+  });
+  const host = element('div');
+  const velocityPlot = createPlot(host, {
     title: 'Velocity v(t) = ds/dt',
     x: { label: 't', unit: 'frames' },
-    y: { label: 'v', unit: UNIT_LABELS[unit].v },
+    y: { label: 'v', unit: UNIT_LABELS[state.unit].v },
     height: 150,
   });
-  const accelerationPlot = createPlot(linkedHost, {
+  const accelerationPlot = createPlot(host, {
     title: 'Acceleration a(t) = d²s/dt²',
     x: { label: 't', unit: 'frames' },
-    y: { label: 'a', unit: UNIT_LABELS[unit].a },
+    y: { label: 'a', unit: UNIT_LABELS[state.unit].a },
     height: 150,
   });
-  const help = element('p', {
-    text:
-      'Drag keys and tangent handles; double-click adds a key; Delete removes the selected one. ' +
-      'With the editor focused, the arrow keys move the selected handle and N / P pick the next ' +
-      'or previous one.',
-    className: 'ml-note',
-  });
-
   const facts = element('p', { className: 'ml-note', data: { test: 'speed-facts' } });
-  const cssCopy = createCssCopy(
-    () => {
-      const spec = currentSpec();
-      return spec === null ? null : distanceTimeOf(spec);
-    },
-    (message, kind) => context.notify(message, kind),
+  return { unitRow, trailBox, host, velocityPlot, accelerationPlot, facts };
+}
+
+interface Parts {
+  readonly root: HTMLElement;
+  readonly heading: HTMLElement;
+  readonly empty: HTMLElement;
+  readonly presets: ReturnType<typeof buildPresets>;
+  readonly split: ReturnType<typeof buildSplitRow>;
+  readonly css: ReturnType<typeof buildCssRow>;
+  readonly editor: ReturnType<typeof buildEditor>;
+  readonly tools: ReturnType<typeof buildTools>;
+  readonly keys: ReturnType<typeof buildKeyRow>;
+  readonly warning: ReturnType<typeof buildWarning>;
+  readonly linked: ReturnType<typeof buildLinked>;
+  readonly cssCopy: CssCopy;
+  readonly help: HTMLElement;
+}
+
+function buildPanel(context: AppContext, state: PanelState, edits: Edits, schedule: () => void) {
+  const parts: Parts = {
+    root: element('section', {
+      className: 'ml-panel ml-speed-panel',
+      attributes: { 'aria-label': 'Speed: the distance–time curve' },
+    }),
+    heading: element('p', { className: 'ml-note' }),
+    empty: element('p', { text: 'No moving object in the scene: add one to shape its speed.' }),
+    presets: buildPresets(edits),
+    split: buildSplitRow(edits),
+    css: buildCssRow(edits, context),
+    editor: buildEditor(edits, state, schedule),
+    tools: buildTools(edits, state),
+    keys: buildKeyRow(edits),
+    warning: buildWarning(edits),
+    linked: buildLinked(edits, state, schedule),
+    cssCopy: createCssCopy(
+      () => {
+        const spec = edits.currentSpec();
+        return spec === null ? null : distanceTimeOf(spec);
+      },
+      (message, kind) => context.notify(message, kind),
+    ),
+    help: element('p', {
+      text:
+        'Drag keys and tangent handles; double-click adds a key; Delete removes the selected one. ' +
+        'With the editor focused, the arrow keys move the selected handle and N / P pick the next ' +
+        'or previous one.',
+      className: 'ml-note',
+    }),
+  };
+  parts.root.append(
+    parts.heading,
+    parts.empty,
+    parts.presets.row,
+    parts.split.row,
+    parts.css.row,
+    parts.css.error,
+    parts.editor.host,
+    parts.tools.row,
+    parts.keys.row,
+    parts.warning.box,
+    parts.linked.unitRow,
+    parts.linked.host,
+    parts.linked.facts,
+    parts.cssCopy.element,
+    parts.help,
   );
-  let copiedSpec: SpeedSpec | null = null;
+  return parts;
+}
 
-  root.append(
-    heading,
-    empty,
-    presetRow,
-    splitRow,
-    cssRow,
-    cssError,
-    editorHost,
-    toolRow,
-    keyRow,
-    warning,
-    unitRow,
-    linkedHost,
-    facts,
-    cssCopy.element,
-    help,
-  );
-  container.append(root);
-
-  // ---- edits -------------------------------------------------------------------------------
-
-  function currentSpec(): SpeedSpec | null {
-    return editedObject(store.scene, context)?.speed ?? null;
+/** The controls above and below the editor for `spec` (presets, split times, CSS, tools). */
+function renderControls(parts: Parts, state: PanelState, object: MovingObject, F: number): void {
+  const spec = object.speed;
+  parts.heading.textContent = `${object.name}: ${describeSpeed(spec, F)}`;
+  const pressed = pressedPresets(spec, F);
+  for (const [id, node] of parts.presets.buttons) {
+    node.setAttribute('aria-pressed', String(pressed.has(id)));
   }
-
-  function frames(): number {
-    return store.scene.timeline.frames;
+  parts.presets.asKeysButton.disabled = spec.kind === 'keys';
+  const split = spec.kind === 'sine-cruise' || spec.kind === 'parabolic';
+  parts.split.row.hidden = !split;
+  if (split) {
+    // t₁ ≤ t₂: each split time is bounded by the other, and both by the timeline.
+    parts.split.t1.setLimits({ min: 0, max: spec.t2 * F, maxReason: 't₂' });
+    parts.split.t2.setLimits({
+      min: spec.t1 * F,
+      minReason: 't₁',
+      max: F,
+      maxReason: 'the last frame',
+    });
+    parts.split.t1.show(spec.t1 * F);
+    parts.split.t2.show(spec.t2 * F);
   }
-
-  function commit(spec: SpeedSpec, coalesce?: string): CommitResult | undefined {
-    const object = editedObject(store.scene, context);
-    if (!object) return undefined;
-    return store.update((scene) => withSpeed(scene, object.id, spec), coalesce ? { coalesce } : {});
+  parts.css.row.hidden = spec.kind !== 'css';
+  if (spec.kind === 'css') {
+    setInputValue(parts.css.input, formatCssEasing(spec, { decimals: 4, preferKeyword: false }));
+  } else parts.css.error.textContent = '';
+  parts.tools.monotoneBox.checked = spec.kind === 'keys' && spec.monotone;
+  parts.tools.monotoneBox.disabled = spec.kind !== 'keys';
+  parts.linked.trailBox.checked = object.trail;
+  if (
+    spec.kind !== 'keys' ||
+    (state.selectedKey !== null && state.selectedKey >= spec.keys.length)
+  ) {
+    state.selectedKey = null;
   }
+  parts.tools.deleteButton.disabled = state.selectedKey === null;
+  parts.tools.autoButton.disabled = state.selectedKey === null;
+}
 
-  function applyPreset(preset: SpeedPreset): void {
-    const object = editedObject(store.scene, context);
-    if (!object) return;
-    const current = object.speed;
-    let spec: SpeedSpec = sceneSpeedSpec(preset.spec);
-    // Switching between the two split-time eases keeps the user's t₁ and t₂.
-    if (
-      preset.frames === null &&
-      (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') &&
-      (current.kind === 'sine-cruise' || current.kind === 'parabolic')
-    ) {
-      spec = { kind: spec.kind, t1: current.t1, t2: current.t2 };
-    }
-    selectedKey = null;
-    const frames = preset.frames;
-    if (frames === null || frames === store.scene.timeline.frames) {
-      commit(spec);
-      return;
-    }
-    // The preset speaks of frames (the lecture's 20, 35, 60): set the timeline in the same step.
-    store.update((scene) =>
-      withSpeed(
-        {
-          ...scene,
-          timeline: { ...scene.timeline, frames, frame: Math.min(scene.timeline.frame, frames) },
-        },
-        object.id,
-        spec,
-      ),
+function renderKeyRow(parts: Parts, spec: SpeedSpec, F: number, selectedKey: number | null): void {
+  const { row, label, frame, distance, velocity } = parts.keys;
+  row.hidden = spec.kind !== 'keys';
+  if (spec.kind !== 'keys') return;
+  const view = keyRowView(spec, F, selectedKey);
+  label.textContent = view.label;
+  for (const field of [frame, distance, velocity] as NumberField[]) {
+    field.setDisabled(view.values === null);
+  }
+  if (view.values === null) return;
+  frame.setLimits({ min: 0, max: F, maxReason: 'the last frame' });
+  frame.show(view.values.frame);
+  distance.show(view.values.s);
+  velocity.show(view.values.v);
+  velocity.setPlaceholder(view.automatic ? 'auto' : '');
+}
+
+function renderWarning(parts: Parts, spec: SpeedSpec, F: number): void {
+  const warning = backwardWarning(spec, F);
+  const { box, message, fix } = parts.warning;
+  if (warning === null) {
+    box.replaceChildren();
+    return;
+  }
+  message.textContent = warning.text;
+  box.replaceChildren(message, ...(warning.offerFix ? [text(' '), fix] : []));
+}
+
+function renderPlots(
+  parts: Parts,
+  state: PanelState,
+  scene: Scene,
+  object: MovingObject,
+  copied: { spec: SpeedSpec | null },
+): void {
+  const F = scene.timeline.frames;
+  const spec = object.speed;
+  let ease;
+  try {
+    ease = distanceTimeOf(spec);
+  } catch (error) {
+    parts.warning.box.replaceChildren(
+      element('span', { text: `This speed cannot be evaluated: ${String(error)}` }),
     );
-    context.notify(
-      `The timeline is now ${frames} frames long, as the preset “${preset.name}” needs`,
-    );
+    return;
   }
-
-  function setSplit(which: 't1' | 't2', frame: number): CommitResult | undefined {
-    const spec = currentSpec();
-    if (spec?.kind !== 'sine-cruise' && spec?.kind !== 'parabolic') return undefined;
-    const t = Math.min(1, Math.max(0, (snap ? Math.round(frame) : frame) / frames()));
-    const t1 = which === 't1' ? Math.min(t, spec.t2) : spec.t1;
-    const t2 = which === 't2' ? Math.max(t, spec.t1) : spec.t2;
-    return commit({ ...spec, t1, t2 });
+  if (spec !== copied.spec) {
+    // The copied CSS text was of the previous function.
+    copied.spec = spec;
+    parts.cssCopy.reset();
   }
+  const view = editorView(spec, ease, F, state.selectedKey);
+  const editor = parts.editor.plot;
+  editor.setAxes({ min: 0, max: F }, view.yRange);
+  editor.setSeries(view.series);
+  editor.setHandles(view.handles);
+  editor.setSummary(view.summary);
+  const length = pathLength(scene, object);
+  const points = linkedPoints(ease, state.unit, F, scene.timeline.fps, length);
+  const { velocityPlot, accelerationPlot, facts } = parts.linked;
+  velocityPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[state.unit].v });
+  accelerationPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[state.unit].a });
+  velocityPlot.setSeries([
+    { id: 'v', label: 'v(t)', color: SPEED_COLORS.velocity, points: points.velocity },
+  ]);
+  accelerationPlot.setSeries([
+    { id: 'a', label: 'a(t)', color: SPEED_COLORS.acceleration, points: points.acceleration },
+  ]);
+  facts.textContent = speedFacts(ease, state.unit, F, scene.timeline.fps, length);
+  renderKeyRow(parts, spec, F, state.selectedKey);
+  renderWarning(parts, spec, F);
+}
 
-  function dragHandle(event: HandleDragEvent): void {
-    const spec = currentSpec();
-    if (!spec) return;
-    const F = frames();
-    const t = event.x / F;
-    if (event.phase !== 'start') {
-      const next = draggedSpec(spec, event.id, t, event.y, F);
-      if (next) commit(next, DRAG_GESTURE);
-    }
-    if (event.phase === 'end') store.endGesture();
-  }
-
-  function draggedSpec(
-    spec: SpeedSpec,
-    id: string,
-    t: number,
-    y: number,
-    F: number,
-  ): SpeedSpec | null {
-    const clampT = (x: number) => Math.min(1, Math.max(0, snap ? snapToFrame(x, F) : x));
-    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
-      if (id === 't1') return { ...spec, t1: Math.min(clampT(t), spec.t2) };
-      if (id === 't2') return { ...spec, t2: Math.max(clampT(t), spec.t1) };
-      return null;
-    }
-    if (spec.kind === 'css') {
-      const x = Math.min(1, Math.max(0, t));
-      const yy = Math.round(y * 1e4) / 1e4;
-      if (id === 'p1') return { ...spec, x1: Math.round(x * 1e4) / 1e4, y1: yy };
-      if (id === 'p2') return { ...spec, x2: Math.round(x * 1e4) / 1e4, y2: yy };
-      return null;
-    }
-    if (spec.kind !== 'keys') return null;
-    const keyMatch = /^key-(\d+)$/.exec(id);
-    if (keyMatch) {
-      const index = Number(keyMatch[1]);
-      selectedKey = index;
-      return { ...spec, keys: moveKey(spec.keys, index, t, y, F, snap) };
-    }
-    const tangentMatch = /^tangent-(\d+)$/.exec(id);
-    if (tangentMatch) {
-      const index = Number(tangentMatch[1]);
-      const key = spec.keys[index];
-      if (!key) return null;
-      const side = index === spec.keys.length - 1 ? -1 : 1;
-      // The handle only sets a direction: keep it on its side of the key, never vertical.
-      let dt = t - key.t;
-      if (dt * side < 1e-3) dt = side * 1e-3;
-      const v = (y - key.s) / dt;
-      return { ...spec, keys: setKeyVelocity(spec.keys, index, Math.round(v * 1e6) / 1e6) };
-    }
-    return null;
-  }
-
-  function addKeyAt(x: number, y: number): void {
-    const spec = currentSpec();
-    if (!spec) return;
-    const F = frames();
-    const keyed = asKeys(spec);
-    const t = snap ? snapToFrame(x / F, F) : x / F;
-    const added = addKey(keyed.keys, t, y);
-    selectedKey = added.index;
-    commit({ ...keyed, keys: added.keys });
-  }
-
-  function removeSelectedKey(): void {
-    const spec = currentSpec();
-    if (spec?.kind !== 'keys' || selectedKey === null) return;
-    const keys = deleteKey(spec.keys, selectedKey);
-    if (!keys) {
-      context.notify('A distance–time curve needs at least two keys', 'error');
-      return;
-    }
-    selectedKey = null;
-    commit({ ...spec, keys });
-  }
-
-  function editSelectedKey(change: {
-    frame?: number;
-    s?: number;
-    v?: number;
-  }): CommitResult | undefined {
-    const spec = currentSpec();
-    if (spec?.kind !== 'keys' || selectedKey === null) return undefined;
-    const key = spec.keys[selectedKey];
-    if (!key) return undefined;
-    const F = frames();
-    if (change.v !== undefined) {
-      return commit({ ...spec, keys: setKeyVelocity(spec.keys, selectedKey, change.v) });
-    }
-    const t = change.frame !== undefined ? change.frame / F : key.t;
-    const s = change.s !== undefined ? change.s : key.s;
-    return commit({ ...spec, keys: moveKey(spec.keys, selectedKey, t, s, F, snap) });
-  }
-
-  function pinHere(): void {
-    const object = editedObject(store.scene, context);
-    if (!object) return;
-    const F = frames();
-    const frame = snap ? Math.round(context.getFrame()) : context.getFrame();
-    const ease = distanceTimeOf(object.speed);
-    const fraction = ease.position(Math.min(1, Math.max(0, frame / F)));
-    store.update((scene) => pinSpeedKey(scene, object.id, frame, fraction));
-    const spec = currentSpec();
-    if (spec?.kind === 'keys')
-      selectedKey = spec.keys.findIndex((k) => k.t === Math.min(1, frame / F));
-  }
-
-  // ---- drawing -----------------------------------------------------------------------------
-
+export function mountSpeedPanel(container: HTMLElement, context: AppContext): Panel {
+  const store = context.store;
+  const state: PanelState = { selectedKey: null, unit: 'path-per-frame', snap: true };
+  const edits = createEdits(context, state);
   const draw = frameThrottle(() => render());
+  const parts = buildPanel(context, state, edits, () => draw.schedule());
+  container.append(parts.root);
+  const plots: Plot[] = [
+    parts.editor.plot,
+    parts.linked.velocityPlot,
+    parts.linked.accelerationPlot,
+  ];
+  const copied = { spec: null as SpeedSpec | null };
 
+  const setCursor = (frame: number): void => {
+    for (const plot of plots) plot.setCursor(frame);
+  };
   function render(): void {
     const scene = store.scene;
     const object = editedObject(scene, context);
-    const hasObject = object !== null;
-    empty.hidden = hasObject;
-    for (const node of [presetRow, editorHost, toolRow, unitRow, linkedHost, help])
-      node.hidden = !hasObject;
+    parts.empty.hidden = object !== null;
+    for (const node of [
+      parts.presets.row,
+      parts.editor.host,
+      parts.tools.row,
+      parts.linked.unitRow,
+      parts.linked.host,
+      parts.linked.facts,
+      parts.cssCopy.element,
+      parts.help,
+    ])
+      node.hidden = object === null;
     if (!object) {
-      splitRow.hidden = cssRow.hidden = keyRow.hidden = true;
-      warning.replaceChildren();
-      heading.textContent = '';
+      parts.split.row.hidden = parts.css.row.hidden = parts.keys.row.hidden = true;
+      parts.warning.box.replaceChildren();
+      parts.heading.textContent = '';
       return;
     }
-    const F = scene.timeline.frames;
-    const spec = object.speed;
-    if (spec !== copiedSpec) {
-      // The copied text was of the previous function.
-      copiedSpec = spec;
-      cssCopy.reset();
-    }
-    heading.textContent = `${object.name}: ${describeSpeed(spec, F)}`;
-    const matching = SPEED_PRESETS.filter(
-      (p) => sameSpeedSpec(sceneSpeedSpec(p.spec), spec) && (p.frames === null || p.frames === F),
-    );
-    for (const preset of SPEED_PRESETS) {
-      const pressed =
-        matching.length > 0
-          ? matching.includes(preset)
-          : preset.spec.kind === spec.kind && spec.kind !== 'css';
-      presetButtons.get(preset.id)!.setAttribute('aria-pressed', String(pressed));
-    }
-    asKeysButton.disabled = spec.kind === 'keys';
-    splitRow.hidden = !(spec.kind === 'sine-cruise' || spec.kind === 'parabolic');
-    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
-      // t₁ ≤ t₂: each split time is bounded by the other, and both by the timeline.
-      t1Field.setLimits({ min: 0, max: spec.t2 * F, maxReason: 't₂' });
-      t2Field.setLimits({ min: spec.t1 * F, minReason: 't₁', max: F, maxReason: 'the last frame' });
-      t1Field.show(spec.t1 * F);
-      t2Field.show(spec.t2 * F);
-    }
-    cssRow.hidden = spec.kind !== 'css';
-    if (spec.kind === 'css') {
-      setInputValue(cssText, formatCssEasing(spec, { decimals: 4, preferKeyword: false }));
-    } else cssError.textContent = '';
-    monotoneBox.checked = spec.kind === 'keys' && spec.monotone;
-    monotoneBox.disabled = spec.kind !== 'keys';
-    trailBox.checked = object.trail;
-    if (spec.kind !== 'keys' || (selectedKey !== null && selectedKey >= spec.keys.length)) {
-      selectedKey = null;
-    }
-    deleteButton.disabled = selectedKey === null;
-    autoButton.disabled = selectedKey === null;
-
-    let ease: DistanceTime;
-    try {
-      ease = distanceTimeOf(spec);
-    } catch (error) {
-      warning.replaceChildren(
-        element('span', { text: `This speed cannot be evaluated: ${String(error)}` }),
-      );
-      return;
-    }
-    drawEditor(spec, ease, F);
-    drawLinked(ease, F, scene.timeline.fps, pathLength(scene, object));
-    drawKeyRow(spec, F);
-    drawWarning(spec, F);
+    renderControls(parts, state, object, scene.timeline.frames);
+    renderPlots(parts, state, scene, object, copied);
     setCursor(context.getFrame());
   }
 
-  function drawEditor(spec: SpeedSpec, ease: DistanceTime, F: number): void {
-    const times = sampleTimes(ease.breakpoints);
-    const curve: PlotPoint[] = times.map((t) => [t * F, ease.position(t)]);
-    const backward = backwardIntervals(spec);
-    const series = [
-      { id: 's', label: 's(t)', color: CURVE_COLOR, points: curve },
-      ...backward.map((interval, i) => ({
-        id: `backward-${i}`,
-        label: i === 0 ? 'runs backwards' : '',
-        color: BACKWARD_COLOR,
-        width: 4,
-        points: times
-          .filter((t) => t >= interval.start && t <= interval.end)
-          .map((t): PlotPoint => [t * F, ease.position(t)]),
-      })),
-    ];
-    const handles: PlotHandle[] = [];
-    if (spec.kind === 'sine-cruise' || spec.kind === 'parabolic') {
-      for (const which of ['t1', 't2'] as const) {
-        const t = spec[which];
-        handles.push({
-          id: which,
-          x: t * F,
-          y: ease.position(t),
-          color: SPLIT_COLOR,
-          shape: 'diamond',
-          label: `${which === 't1' ? 't₁' : 't₂'} at frame ${formatValue(t * F)}`,
-        });
-      }
-    } else if (spec.kind === 'css') {
-      handles.push(
-        {
-          id: 'p1',
-          x: spec.x1 * F,
-          y: spec.y1,
-          color: TANGENT_COLOR,
-          shape: 'square',
-          anchor: [0, 0],
-          label: 'first control point',
-        },
-        {
-          id: 'p2',
-          x: spec.x2 * F,
-          y: spec.y2,
-          color: TANGENT_COLOR,
-          shape: 'square',
-          anchor: [F, 1],
-          label: 'second control point',
-        },
-      );
-    } else if (spec.kind === 'keys') {
-      const velocities = resolvedVelocities(spec);
-      spec.keys.forEach((key, i) => {
-        const v = velocities[i] ?? 0;
-        const side = i === spec.keys.length - 1 ? -1 : 1;
-        const dt = (side * TANGENT_HANDLE_LENGTH) / Math.sqrt(1 + v * v);
-        handles.push({
-          id: `tangent-${i}`,
-          x: (key.t + dt) * F,
-          y: key.s + v * dt,
-          color: TANGENT_COLOR,
-          shape: 'square',
-          anchor: [key.t * F, key.s],
-          label: `tangent of key ${i + 1}${key.v === null ? ' (automatic)' : ''}`,
-        });
-      });
-      spec.keys.forEach((key, i) =>
-        handles.push({
-          id: `key-${i}`,
-          x: key.t * F,
-          y: key.s,
-          color: KEY_COLOR,
-          selected: i === selectedKey,
-          label: `key ${i + 1} at frame ${formatValue(key.t * F)}, ${formatValue(key.s * 100)} % of the path`,
-        }),
-      );
-    }
-    let low = 0;
-    let high = 1;
-    for (const [, y] of curve) {
-      if (Number.isFinite(y)) {
-        low = Math.min(low, y);
-        high = Math.max(high, y);
-      }
-    }
-    for (const h of handles) {
-      low = Math.min(low, h.y);
-      high = Math.max(high, h.y);
-    }
-    const pad = 0.04 * (high - low);
-    editor.setAxes({ min: 0, max: F }, { min: low - pad, max: high + pad });
-    editor.setSeries(series);
-    editor.setHandles(handles);
-    editor.setSummary(
-      `Distance–time curve of ${describeSpeed(spec, F)}: s goes from ${formatValue(ease.position(0))} ` +
-        `at frame 0 to ${formatValue(ease.position(1))} at frame ${F}. ${handles.length} handles.` +
-        (backward.length > 0 ? ` Runs backwards in ${backward.length} interval(s).` : ''),
-    );
-  }
-
-  function drawLinked(ease: DistanceTime, F: number, fps: number, length: number): void {
-    const times = sampleTimes(ease.breakpoints);
-    // v(t) is per unit of normalized time: divide by the duration in the chosen time unit, and
-    // multiply by the path length L for scene units (the object's speed is v · L / T).
-    const scale = unitScale(unit, F, fps, length);
-    const v: PlotPoint[] = times.map((t) => [t * F, ease.velocity(t) * scale.velocity]);
-    const a: PlotPoint[] = times.map((t) => [t * F, ease.acceleration(t) * scale.acceleration]);
-    facts.textContent = speedFacts(ease, unit, F, fps, length);
-    // Vertical tangents of a CSS ease give ±Infinity: the plot breaks the line there.
-    velocityPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].v });
-    accelerationPlot.setAxes({ min: 0, max: F }, { unit: UNIT_LABELS[unit].a });
-    velocityPlot.setSeries([{ id: 'v', label: 'v(t)', color: '#0c8599', points: v }]);
-    accelerationPlot.setSeries([{ id: 'a', label: 'a(t)', color: '#e67700', points: a }]);
-  }
-
-  function drawKeyRow(spec: SpeedSpec, F: number): void {
-    keyRow.hidden = spec.kind !== 'keys';
-    if (spec.kind !== 'keys') return;
-    const key: SpeedKey | undefined = selectedKey === null ? undefined : spec.keys[selectedKey];
-    for (const field of [keyFrame, keyDistance, keyVelocity]) field.setDisabled(key === undefined);
-    if (!key) {
-      keyLabel.textContent = `${spec.keys.length} keys; select one to edit it:`;
-      return;
-    }
-    keyLabel.textContent = `Key ${selectedKey! + 1} of ${spec.keys.length}:`;
-    keyFrame.setLimits({ min: 0, max: F, maxReason: 'the last frame' });
-    keyFrame.show(Math.round(key.t * F * 1e6) / 1e6);
-    keyDistance.show(Math.round(key.s * 1e6) / 1e6);
-    const velocities = resolvedVelocities(spec);
-    keyVelocity.show(Math.round((velocities[selectedKey!] ?? 0) * 1e6) / 1e6);
-    keyVelocity.setPlaceholder(key.v === null ? 'auto' : '');
-  }
-
-  function drawWarning(spec: SpeedSpec, F: number): void {
-    const intervals: readonly BackwardInterval[] = backwardIntervals(spec);
-    if (intervals.length === 0) {
-      warning.replaceChildren();
-      return;
-    }
-    const frame = (t: number) => formatValue(t * F, 3);
-    const parts = intervals.map((i) => `between frames ${frame(i.start)} and ${frame(i.end)}`);
-    const byKeys = intervals.some((i) => i.cause === 'keys');
-    const byVelocities = intervals.some((i) => i.cause === 'velocities');
-    let text = `The object runs backwards ${parts.join(', ')}.`;
-    if (byKeys) text += ' Some keys go back in distance: move them up, no tangent can avoid it.';
-    if (byVelocities) text += ' The tangents overshoot:';
-    warningText.textContent = text;
-    warning.replaceChildren(
-      warningText,
-      ...(byVelocities ? [document.createTextNode(' '), fixButton] : []),
-    );
-  }
-
-  function setCursor(frame: number): void {
-    for (const plot of [editor, velocityPlot, accelerationPlot]) plot.setCursor(frame);
-  }
-
-  const unsubscribeStore = store.subscribe(() => draw.schedule());
-  const unsubscribeSelection = context.onSelection(() => {
-    selectedKey = null;
-    draw.schedule();
-  });
-  const unsubscribeFrame = context.onFrame((frame) => setCursor(frame));
+  const unsubscribers = [
+    store.subscribe(() => draw.schedule()),
+    context.onSelection(() => {
+      state.selectedKey = null;
+      draw.schedule();
+    }),
+    context.onFrame((frame) => setCursor(frame)),
+  ];
   render();
-  editor.render();
-  velocityPlot.render();
-  accelerationPlot.render();
+  for (const plot of plots) plot.render();
 
   return {
     dispose() {
       draw.cancel();
-      unsubscribeStore();
-      unsubscribeSelection();
-      unsubscribeFrame();
-      editor.dispose();
-      velocityPlot.dispose();
-      accelerationPlot.dispose();
-      root.remove();
+      for (const unsubscribe of unsubscribers) unsubscribe();
+      for (const plot of plots) plot.dispose();
+      parts.root.remove();
     },
   };
 }
