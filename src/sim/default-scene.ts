@@ -3,6 +3,8 @@
  * curve or an object. Ids come from a counter over the ids already taken (never Math.random), so
  * the same edits give the same scene and tests are reproducible.
  */
+import { squareStarScene } from './inbetween/samples';
+import { BOUNCING_BALL_SCRIPT, LECTURE_EASE_SCRIPT, withScript } from './script/samples';
 import type { Vec3 } from '../core/vector';
 import type {
   CurveSpec,
@@ -242,6 +244,49 @@ function slerpScene(): Scene {
   });
 }
 
+/** Hops of width w and height h as joined cubics (control points at 4h/3 give the apex h). */
+function bouncePoints(): Vec3[] {
+  const points: Vec3[] = [[-6, 0, 0]];
+  let x = -6;
+  for (const [w, h] of [
+    [5, 3],
+    [4, 2],
+    [3, 1],
+  ] as const) {
+    points.push([x + w / 3, (4 * h) / 3, 0], [x + (2 * w) / 3, (4 * h) / 3, 0], [x + w, 0, 0]);
+    x += w;
+  }
+  return points;
+}
+
+function bouncingBallScene(): Scene {
+  const curve = createCurveSpec({
+    name: 'Hops',
+    type: 'bezier',
+    bezier: { mode: 'piecewise-cubic' },
+    points: bouncePoints(),
+  });
+  const scene = createScene({
+    title: 'A bouncing ball, as a script',
+    notes:
+      'Open the Script panel: the script below made this scene. Drag its bars on the timeline.',
+    curves: [curve],
+    objects: [
+      createObject(curve.id, { name: 'Ball', shape: 'box', speed: { kind: 'sine' }, trail: true }),
+    ],
+    timeline: { frames: 90, fps: 30, loop: true, frame: 0 },
+    view: { ...DEFAULT_VIEW, workPlane: 'xy', camera: { position: [0, 2, 14], target: [0, 1, 0] } },
+  });
+  return withScript(scene, BOUNCING_BALL_SCRIPT);
+}
+
+const keyframesBase = (title: string, notes: string): Scene =>
+  createScene({
+    title,
+    notes,
+    view: { ...DEFAULT_VIEW, workPlane: 'xy', camera: { position: [0, 0, 14], target: [0, 0, 0] } },
+  });
+
 /** The lesson scenes, in the order a course meets them. Built once; scenes are immutable. */
 export const sampleScenes: readonly SampleScene[] = [
   {
@@ -273,5 +318,44 @@ export const sampleScenes: readonly SampleScene[] = [
     title: 'Slerp, nlerp and lerp',
     description: 'Two keys 170° apart, with ghosts for each interpolation.',
     scene: slerpScene(),
+  },
+  {
+    id: 'square-star-resampled',
+    title: 'Square to star: resampled',
+    description: 'Both shapes resampled by arc length, start paired with start: the morph twists.',
+    scene: squareStarScene(
+      keyframesBase('Square to star, resampled', 'Open the Keyframes panel; scrub the timeline.'),
+      'resampled',
+    ),
+  },
+  {
+    id: 'square-star-aligned',
+    title: 'Square to star: aligned',
+    description: 'The start point and winding of least squared distance: no twist.',
+    scene: squareStarScene(
+      keyframesBase('Square to star, aligned', 'Open the Keyframes panel; scrub the timeline.'),
+      'aligned',
+    ),
+  },
+  {
+    id: 'square-star-reeves',
+    title: 'Square to star: Reeves',
+    description: 'Two moving points with their own paths and timing shape the inbetweens.',
+    scene: squareStarScene(
+      keyframesBase('Square to star, Reeves', 'Two moving points bend two corners’ paths.'),
+      'reeves',
+    ),
+  },
+  {
+    id: 'bouncing-ball-script',
+    title: 'A bouncing ball, as a script',
+    description: 'The motion written as a script: open the Script panel.',
+    scene: bouncingBallScene(),
+  },
+  {
+    id: 'lecture-ease-script',
+    title: 'The lecture’s ease, as a script',
+    description: 'Accelerate till frame 20, cruise till 35, decelerate till 60, in three lines.',
+    scene: withScript(lectureSpeedScene(), LECTURE_EASE_SCRIPT),
   },
 ];
