@@ -15,6 +15,8 @@ import { EQUAL_S_COLOR, EQUAL_U_COLOR } from '../sim/arc-length/palette';
 import { createCurveLayer } from '../scene/curves/curve-layer';
 import type { LayerContext, SceneLayer } from '../scene/layer';
 import { createFitLayer } from '../scene/fitting/fit-layer';
+import { createFitTracker, type FitTracker } from '../sim/fitting/fit-tracker';
+import { createHeavyWorkClient } from '../sim/work/client';
 import { createObjectLayer } from '../scene/object-layer';
 import type { OrientationGizmo } from '../scene/orientation/gizmo';
 import { createOrientationLayer } from '../scene/orientation/layer';
@@ -56,6 +58,8 @@ export interface MotionLabHandle {
   readonly viewport: Viewport;
   readonly notices: Notices;
   readonly sharing: Sharing;
+  /** The scene's fit as the view shows it: large fits computed in the heavy-work worker. */
+  readonly fits: FitTracker;
   /** The rotate gizmo of orientation keys, once the side panels are mounted (null in an embed). */
   orientationGizmo(): OrientationGizmo | null;
   /** Bead centres as drawn. */
@@ -136,12 +140,15 @@ export async function startApp(
   });
   viewportSlot.append(element('div', { className: 'overlay', children: [title, legend] }));
 
+  // Large fits go to the heavy-work worker (started at the first such fit); the view redraws
+  // when a result arrives.
+  const fits = createFitTracker({ work: createHeavyWorkClient() });
   const curveLayer = createCurveLayer();
   const beadLayer = createBeadLayer();
   const objectLayer = createObjectLayer();
   const layers: SceneLayer[] = [curveLayer, beadLayer, objectLayer];
   // Other engineers' layers: one failing to build must not take the editor down.
-  for (const create of [createTrailLayer, createFitLayer, createOrientationLayer]) {
+  for (const create of [createTrailLayer, () => createFitLayer(fits), createOrientationLayer]) {
     try {
       layers.push(create());
     } catch (error) {
@@ -390,6 +397,9 @@ export async function startApp(
     selectedObjectId: editor.selection.objectId,
     selectedCurveId: editor.selection.curveId,
   });
+  fits.subscribe((state) => {
+    if (state.kind === 'ready') sceneChanged = true;
+  });
   editor.subscribe(() => {
     const { curveId, pointIndex } = editor.selection;
     curveLayer.setSelectedPoint(curveId, pointIndex);
@@ -448,6 +458,7 @@ export async function startApp(
     viewport,
     notices,
     sharing,
+    fits,
     orientationGizmo: () => orientationGizmo,
     beads: (set) => beadLayer.positions(set),
     objectPositions: () => objectLayer.positions(),

@@ -6,8 +6,12 @@
  * why); the samples are still shown.
  *
  * Samples and control points are InstancedMeshes (one draw call each); the curve, polygon and
- * residuals are one line object each. Geometry is rebuilt only when `scene.fit` changes (the fit
- * is cached per FitSpec object); sizes follow the camera like the beads.
+ * residuals are one line object each. Geometry is rebuilt only when `scene.fit` or its fit
+ * changes; sizes follow the camera like the beads.
+ *
+ * The fit comes from a FitTracker (sim/fitting/fit-tracker.ts): a large fit is computed in the
+ * heavy-work worker, and until it arrives the layer draws the samples only (`state().computing`)
+ * while the view keeps rendering; the app redraws when the tracker reports the result.
  */
 import {
   BufferGeometry,
@@ -24,9 +28,13 @@ import {
   type Vector3,
   type PerspectiveCamera,
 } from 'three';
-import { fittedPosition, type BSplineFitSuccess } from '../../core/fitting/bspline-fit';
+import {
+  fittedPosition,
+  type BSplineFit,
+  type BSplineFitSuccess,
+} from '../../core/fitting/bspline-fit';
 import type { Vec3 } from '../../core/vector';
-import { fitOf } from '../../sim/fitting/edits';
+import { createFitTracker, type FitTracker } from '../../sim/fitting/fit-tracker';
 import type { FitSpec, Scene } from '../../sim/scene';
 import type { LayerContext, SceneLayer } from '../layer';
 import { screenUnit } from '../screen-scale';
@@ -46,6 +54,8 @@ export interface FitLayerState {
   readonly samples: readonly Vec3[];
   /** P(t) at the current frame, or null outside the sample times or without a fit. */
   readonly marker: Vec3 | null;
+  /** True while the fit of the scene's samples is being computed in the worker. */
+  readonly computing: boolean;
 }
 
 export interface FitLayer extends SceneLayer {
@@ -62,7 +72,8 @@ function setLine(geometry: BufferGeometry, points: readonly Vec3[]): void {
   geometry.computeBoundingSphere();
 }
 
-export function createFitLayer(): FitLayer {
+/** `fits` defaults to a tracker without a worker (every fit computed on this thread). */
+export function createFitLayer(fits: FitTracker = createFitTracker({ work: null })): FitLayer {
   const object = new Group();
   object.name = 'B-spline fit';
   const sphere = new SphereGeometry(1, 12, 8);
@@ -92,14 +103,16 @@ export function createFitLayer(): FitLayer {
   object.add(curveLine, polygonLine, residualLines, marker);
 
   let spec: FitSpec | null | undefined;
+  let shown: BSplineFit | null = null;
+  let computing = false;
   let fit: BSplineFitSuccess | null = null;
   let curvePoints: Vec3[] = [];
   let markerPoint: Vec3 | null = null;
   let dirty = true;
   let lastUnit = -1;
 
-  function rebuild(next: FitSpec | null): void {
-    const result = next && next.samples.length > 0 ? fitOf(next) : null;
+  function rebuild(next: FitSpec | null, result: BSplineFit | null): void {
+    shown = result;
     fit = result?.ok ? result : null;
     samples.setCentres(next ? next.samples.map((s) => s.p) : []);
     if (fit) {
@@ -138,9 +151,12 @@ export function createFitLayer(): FitLayer {
   return {
     object,
     update(scene: Scene, frame: number, _context: LayerContext) {
-      if (scene.fit !== spec) {
+      const state = fits.stateOf(scene.fit);
+      computing = state.kind === 'computing';
+      const result = state.kind === 'ready' ? state.fit : null;
+      if (scene.fit !== spec || result !== shown) {
         spec = scene.fit;
-        rebuild(scene.fit);
+        rebuild(scene.fit, result);
       }
       moveMarker(frame);
     },
@@ -160,6 +176,7 @@ export function createFitLayer(): FitLayer {
       controlPoints: fit ? [...fit.controlPoints] : [],
       samples: samples.positions(),
       marker: markerPoint,
+      computing,
     }),
     dispose() {
       samples.dispose();
