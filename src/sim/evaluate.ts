@@ -28,6 +28,7 @@ import type {
   Scene,
   Timeline,
 } from './scene';
+import { surfaceOrientation } from './surface/frame';
 import { timelinePosition } from './timeline';
 import { framedOrientation } from './frames/evaluate';
 import type { FrameModeStatus } from '../core/frames';
@@ -180,6 +181,12 @@ function evaluateAt(
     object.frame !== undefined && object.orientation.mode === 'tangent'
       ? framedOrientation(spec, object.frame, s, speed, frame)
       : null;
+  const position = curve.point(u);
+  // On the surface's path curve (issue 11) the up vector is the surface normal (sim/surface).
+  const onSurface =
+    framed === null && object.orientation.mode === 'tangent'
+      ? surfaceOrientation(scene, spec.id, position, tangent)
+      : null;
   return {
     id: object.id,
     curveId: object.curveId,
@@ -187,10 +194,11 @@ function evaluateAt(
     distanceFraction,
     s: arcLength(s),
     u,
-    position: curve.point(u),
+    position,
     tangent,
     speed,
-    orientation: framed?.orientation ?? orientationAt(object.orientation, frame, tangent),
+    orientation:
+      framed?.orientation ?? onSurface ?? orientationAt(object.orientation, frame, tangent),
     ghosts: ghostsAt(object.orientation, frame),
     ...(framed === null
       ? {}
