@@ -17,6 +17,7 @@
  * steps). The same script always gives the same result (no clock, no randomness).
  */
 import type { SyntaxNode, Tree } from '@lezer/common';
+import { childNamed, childrenNamed } from './syntax-nodes';
 import {
   BudgetError,
   evaluate,
@@ -182,20 +183,25 @@ export function syntaxErrors(tree: Tree, source: string): ScriptDiagnostic[] {
   const out: ScriptDiagnostic[] = [];
   tree.iterate({
     enter(node) {
-      if (!node.type.isError || out.length >= MAX_SYNTAX_ERRORS) return;
-      const from = node.from;
-      const rest = source.slice(from).match(/^\s*(\S{1,20})/);
-      const message =
-        from >= source.length || !rest
-          ? 'unexpected end of script (a statement or block is not finished)'
-          : `unexpected '${rest[1]}'`;
-      const at = from + (rest ? rest[0].length - rest[1]!.length : 0);
-      out.push(
-        diagnostic(source, 'error', at, Math.max(node.to, at + (rest?.[1]?.length ?? 0)), message),
-      );
+      if (node.type.isError) pushSyntaxError(out, node.from, node.to, source);
     },
   });
   return out;
+}
+
+/** The text after an error, up to 20 characters of its next word (sticky: read in place). */
+const NEXT_WORD = /\s*(\S{1,20})/y;
+
+function pushSyntaxError(out: ScriptDiagnostic[], from: number, to: number, source: string): void {
+  if (out.length >= MAX_SYNTAX_ERRORS) return;
+  NEXT_WORD.lastIndex = from;
+  const rest = NEXT_WORD.exec(source);
+  const message =
+    from >= source.length || !rest
+      ? 'unexpected end of script (a statement or block is not finished)'
+      : `unexpected '${rest[1]}'`;
+  const at = from + (rest ? rest[0].length - rest[1]!.length : 0);
+  out.push(diagnostic(source, 'error', at, Math.max(to, at + (rest?.[1]?.length ?? 0)), message));
 }
 
 /** Parse the script and resolve every statement's time span; never throws for any string. */
@@ -217,19 +223,23 @@ export function analyzeScript(source: string): ScriptAnalysis {
     );
     return { ...empty, diagnostics, ok: false };
   }
-  const syntax = syntaxErrors(tree, text);
-  if (syntax.length > 0) return { ...empty, diagnostics: syntax, ok: false };
-
+  // One walk finds the syntax errors and the statements (in source order, with their lines).
+  const syntax: ScriptDiagnostic[] = [];
   const statements: MutableStatement[] = [];
   const byOffset = new Map<number, MutableStatement>();
   tree.iterate({
     enter(node) {
-      if (node.name !== 'Statement') return;
+      const type = node.type;
+      if (type.isError) {
+        pushSyntaxError(syntax, node.from, node.to, text);
+        return;
+      }
+      if (type.name !== 'Statement' || syntax.length > 0) return;
       const action = actionOf(node.node);
       const { line, column } = positionAt(text, node.from);
       const statement: MutableStatement = {
         index: statements.length,
-        kind: action ? kindOf(action, text) : 'wait',
+        kind: action ? kindOf(action) : 'wait',
         actor: null,
         from: node.from,
         to: node.to,
@@ -241,12 +251,21 @@ export function analyzeScript(source: string): ScriptAnalysis {
       byOffset.set(node.from, statement);
     },
   });
+  if (syntax.length > 0) return { ...empty, diagnostics: syntax, ok: false };
 
   const budget: Budget = { steps: 0, limit: STEP_BUDGET };
   const scope = new Map<string, Dual>([
     ['pi', { value: Math.PI, slope: 0 }],
     ['e', { value: Math.E, slope: 0 }],
   ]);
+  // What a statement sees of the scope is a copy as it stands then; the copy is shared by the
+  // statements between two definitions.
+  let snapshot: ReadonlyMap<string, Dual> | null = null;
+  const scopeNow = (): ReadonlyMap<string, Dual> => (snapshot ??= new Map(scope));
+  const define = (name: string, value: Dual) => {
+    scope.set(name, value);
+    snapshot = null;
+  };
   const actors: ActorBinding[] = [];
   const labels = new Map<string, number>();
   const settings = { frames: null as number | null, fps: null as number | null, from: 0, to: 0 };
@@ -297,15 +316,15 @@ export function analyzeScript(source: string): ScriptAnalysis {
     const position = node.firstChild;
     let plan: PositionPlan | null = null;
     if (position) {
-      const o = position.getChild('Offset');
+      const o = childNamed(position, 'Offset');
       plan = {
         kind: position.name,
         node: position,
-        expression: position.getChild('Expression'),
+        expression: childNamed(position, 'Expression'),
         offset: o
           ? {
               node: o,
-              expression: o.getChild('Expression'),
+              expression: childNamed(o, 'Expression'),
               negative: slice(o).trimStart().startsWith('-'),
             }
           : null,
@@ -373,7 +392,7 @@ export function analyzeScript(source: string): ScriptAnalysis {
   const block = (node: SyntaxNode, c: Container) => {
     let body = blocks.get(node.from);
     if (body === undefined) {
-      body = node.getChild('Block');
+      body = childNamed(node, 'Block');
       blocks.set(node.from, body);
     }
     if (body) items(body, c);
@@ -403,7 +422,7 @@ export function analyzeScript(source: string): ScriptAnalysis {
   const item = (node: SyntaxNode, c: Container) => {
     switch (node.name) {
       case 'Setting': {
-        const [framesNode, fpsNode] = node.getChildren('Expression');
+        const [framesNode, fpsNode] = childrenNamed(node, 'Expression');
         const frames = constantOf(framesNode ?? null, 'the number of frames', node);
         if (!(Number.isInteger(frames) && frames >= 1)) {
           throw new ScriptError(
@@ -424,10 +443,12 @@ export function analyzeScript(source: string): ScriptAnalysis {
         return;
       }
       case 'ActorDecl': {
-        const nameNode = node.getChild('ActorName');
+        const nameNode = childNamed(node, 'ActorName');
         const name = nameNode ? slice(nameNode) : '';
-        const kindNode = node.getChild('BindingKind');
-        const target = unquote(node.getChild('String') ? slice(node.getChild('String')!) : '""');
+        const kindNode = childNamed(node, 'BindingKind');
+        const target = unquote(
+          childNamed(node, 'String') ? slice(childNamed(node, 'String')!) : '""',
+        );
         if (actors.some((a) => a.name === name)) {
           throw new ScriptError(`actor ${name} is declared twice`, node.from, node.to);
         }
@@ -441,7 +462,7 @@ export function analyzeScript(source: string): ScriptAnalysis {
         return;
       }
       case 'LetDecl': {
-        const nameNode = node.getChild('VariableName');
+        const nameNode = childNamed(node, 'VariableName');
         const name = nameNode ? slice(nameNode) : '';
         if (RESERVED.has(name) || scope.has(name)) {
           throw new ScriptError(
@@ -450,14 +471,14 @@ export function analyzeScript(source: string): ScriptAnalysis {
             node.to,
           );
         }
-        scope.set(name, {
-          value: constantOf(node.getChild('Expression'), `let ${name}`, node),
+        define(name, {
+          value: constantOf(childNamed(node, 'Expression'), `let ${name}`, node),
           slope: 0,
         });
         return;
       }
       case 'LabelDecl': {
-        const nameNode = node.getChild('LabelName');
+        const nameNode = childNamed(node, 'LabelName');
         const name = nameNode ? slice(nameNode) : '';
         if (RESERVED.has(name) || scope.has(name)) {
           throw new ScriptError(
@@ -466,14 +487,14 @@ export function analyzeScript(source: string): ScriptAnalysis {
             node.to,
           );
         }
-        const at = resolvePosition(node.getChild('Position'), c);
+        const at = resolvePosition(childNamed(node, 'Position'), c);
         labels.set(name, at);
-        scope.set(name, { value: at, slope: 0 });
+        define(name, { value: at, slope: 0 });
         duration = Math.max(duration, at);
         return;
       }
       case 'ActorBlock': {
-        const nameNode = node.getChild('ActorName');
+        const nameNode = childNamed(node, 'ActorName');
         const name = nameNode ? slice(nameNode) : '';
         if (!actors.some((a) => a.name === name)) {
           throw new ScriptError(
@@ -490,14 +511,14 @@ export function analyzeScript(source: string): ScriptAnalysis {
       }
       case 'Sequence':
       case 'Parallel': {
-        const start = resolvePosition(node.getChild('Position'), c);
+        const start = resolvePosition(childNamed(node, 'Position'), c);
         const inner = container(node.name === 'Sequence' ? 'sequence' : 'parallel', start, c.actor);
         block(node, inner);
         place(c, start, inner.end, node);
         return;
       }
       case 'Repeat': {
-        const count = constantOf(node.getChild('Expression'), 'the repeat count', node);
+        const count = constantOf(childNamed(node, 'Expression'), 'the repeat count', node);
         if (!(Number.isInteger(count) && count >= 0 && count <= MAX_REPEAT)) {
           throw new ScriptError(
             `repeat needs a whole number from 0 to ${MAX_REPEAT}, got ${format(count)}`,
@@ -540,21 +561,21 @@ export function analyzeScript(source: string): ScriptAnalysis {
   const planOf = (node: SyntaxNode): StatementPlan => {
     const known = plans.get(node.from);
     if (known) return known;
-    const prefix = node.getChild('ActorName');
+    const prefix = childNamed(node, 'ActorName');
     const action = actionOf(node);
     if (!action) throw new ScriptError('missing action', node.from, node.to);
-    const timingNode = action.getChild('Timing');
+    const timingNode = childNamed(action, 'Timing');
     let timing: TimingPlan | null = null;
     if (timingNode) {
-      const fromTo = timingNode.getChild('FromTo');
-      const forNode = timingNode.getChild('For');
-      const byNode = timingNode.getChild('By');
-      const [a, b] = fromTo ? fromTo.getChildren('Expression') : [];
+      const fromTo = childNamed(timingNode, 'FromTo');
+      const forNode = childNamed(timingNode, 'For');
+      const byNode = childNamed(timingNode, 'By');
+      const [a, b] = fromTo ? childrenNamed(fromTo, 'Expression') : [];
       timing = {
         fromTo: fromTo ? [a ?? null, b ?? null, fromTo] : null,
-        position: positionPlan(timingNode.getChild('Position')),
-        duration: forNode ? { expression: forNode.getChild('Expression'), node: forNode } : null,
-        by: byNode ? { expression: byNode.getChild('Expression'), node: byNode } : null,
+        position: positionPlan(childNamed(timingNode, 'Position')),
+        duration: forNode ? { expression: childNamed(forNode, 'Expression'), node: forNode } : null,
+        by: byNode ? { expression: childNamed(byNode, 'Expression'), node: byNode } : null,
       };
     }
     const plan: StatementPlan = {
@@ -646,17 +667,17 @@ export function analyzeScript(source: string): ScriptAnalysis {
   const effectOf = (action: SyntaxNode): Effect => {
     switch (action.name) {
       case 'Follow': {
-        const ref = action.getChild('CurveRef');
-        const numberNode = ref?.getChild('Number');
-        const stringNode = ref?.getChild('String');
+        const ref = childNamed(action, 'CurveRef');
+        const numberNode = ref ? childNamed(ref, 'Number') : null;
+        const stringNode = ref ? childNamed(ref, 'String') : null;
         const curve = numberNode
           ? Number(slice(numberNode))
           : unquote(stringNode ? slice(stringNode) : '""');
-        return { kind: 'follow', curve, ease: easeOf(action.getChild('Ease')) };
+        return { kind: 'follow', curve, ease: easeOf(childNamed(action, 'Ease')) };
       }
       case 'Phases': {
-        const [u, d] = action.getChildren('Expression');
-        const smooth = action.getChild('smoothly') !== null;
+        const [u, d] = childrenNamed(action, 'Expression');
+        const smooth = childNamed(action, 'smoothly') !== null;
         return {
           kind: 'phases',
           until: constantOf(u ?? null, 'accelerate until', action),
@@ -666,9 +687,9 @@ export function analyzeScript(source: string): ScriptAnalysis {
       }
       case 'Turn':
       case 'Face': {
-        const vector = action.getChild('Vector');
+        const vector = childNamed(action, 'Vector');
         const parts = vector
-          ? vector.getChildren('Expression').map((e) => readExpression(e, text))
+          ? childrenNamed(vector, 'Expression').map((e) => readExpression(e, text))
           : [];
         if (parts.length !== 3)
           throw new ScriptError(
@@ -678,10 +699,10 @@ export function analyzeScript(source: string): ScriptAnalysis {
           );
         const angles = parts as unknown as [Expression, Expression, Expression];
         const animated = angles.some((a) => mentions(a, TIME_VARIABLES));
-        const methodNode = action.getChild('Method');
-        const stepNode = action.getChild('Step');
+        const methodNode = childNamed(action, 'Method');
+        const stepNode = childNamed(action, 'Step');
         const step = stepNode
-          ? constantOf(stepNode.getChild('Expression'), 'the sampling step', stepNode)
+          ? constantOf(childNamed(stepNode, 'Expression'), 'the sampling step', stepNode)
           : null;
         if (step !== null && !(step >= 0.5)) {
           throw new ScriptError(
@@ -696,28 +717,28 @@ export function analyzeScript(source: string): ScriptAnalysis {
         return {
           kind: action.name === 'Turn' ? 'turn' : 'face',
           angles,
-          scope: new Map(scope),
+          scope: scopeNow(),
           animated,
           method: methodNode ? slice(methodNode) : null,
           step,
         };
       }
       case 'Look': {
-        const at = action.getChild('LookAt');
+        const at = childNamed(action, 'LookAt');
         if (at) {
-          const target = at.getChild('ActorName');
+          const target = childNamed(at, 'ActorName');
           return { kind: 'look-at', target: target ? slice(target) : '' };
         }
         return { kind: 'look-along-path' };
       }
       case 'Morph': {
-        const [a, b] = action.getChildren('ShapeName');
+        const [a, b] = childrenNamed(action, 'ShapeName');
         return { kind: 'morph', fromShape: a ? slice(a) : '', toShape: b ? slice(b) : '' };
       }
       case 'Trail':
-        return { kind: 'trail', on: action.getChild('on') !== null };
+        return { kind: 'trail', on: childNamed(action, 'on') !== null };
       case 'Orient': {
-        const frame = action.getChild('FrameName');
+        const frame = childNamed(action, 'FrameName');
         return { kind: 'orient', frame: frame ? slice(frame) : '' };
       }
       default:
@@ -727,20 +748,20 @@ export function analyzeScript(source: string): ScriptAnalysis {
 
   const easeOf = (node: SyntaxNode | null): EaseSpec | null => {
     if (!node) return null;
-    const name = node.getChild('EaseName');
+    const name = childNamed(node, 'EaseName');
     if (name) return slice(name) === 'sine' ? { kind: 'sine' } : { kind: 'linear' };
-    const css = node.getChild('CssEase');
+    const css = childNamed(node, 'CssEase');
     if (css) {
-      const values = css
-        .getChildren('Expression')
-        .map((e) => constantOf(e, 'a cubic-bezier coordinate', css));
+      const values = childrenNamed(css, 'Expression').map((e) =>
+        constantOf(e, 'a cubic-bezier coordinate', css),
+      );
       return { kind: 'css', points: values as unknown as [number, number, number, number] };
     }
-    const formula = node.getChild('EaseFormula');
-    const expression = formula?.getChild('Expression');
+    const formula = childNamed(node, 'EaseFormula');
+    const expression = formula ? childNamed(formula, 'Expression') : null;
     if (!formula || !expression)
       throw new ScriptError('ease needs linear, sine, css(…) or = formula', node.from, node.to);
-    return { kind: 'formula', expression: readExpression(expression, text), scope: new Map(scope) };
+    return { kind: 'formula', expression: readExpression(expression, text), scope: scopeNow() };
   };
 
   try {
@@ -751,7 +772,14 @@ export function analyzeScript(source: string): ScriptAnalysis {
   }
   diagnostics.sort((a, b) => a.from - b.from);
   const resolved: ScriptStatement[] = statements.map((s) => ({
-    ...s,
+    index: s.index,
+    kind: s.kind,
+    actor: s.actor,
+    from: s.from,
+    to: s.to,
+    line: s.line,
+    column: s.column,
+    runs: s.runs,
     start: s.runs[0]?.start ?? null,
     end: s.runs[0]?.end ?? null,
   }));
@@ -775,9 +803,8 @@ export function actionOf(statement: SyntaxNode): SyntaxNode | null {
   return null;
 }
 
-function kindOf(action: SyntaxNode, source: string): ActionKind {
-  if (action.name === 'Look') return action.getChild('LookAt') ? 'look-at' : 'look-along-path';
-  void source;
+function kindOf(action: SyntaxNode): ActionKind {
+  if (action.name === 'Look') return childNamed(action, 'LookAt') ? 'look-at' : 'look-along-path';
   return ACTION_KINDS[action.name] ?? 'wait';
 }
 

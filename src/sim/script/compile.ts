@@ -49,7 +49,7 @@ import type {
   SpeedKey,
   SpeedSpec,
 } from '../scene';
-import { validateScene } from '../schema';
+import { createSceneValidator } from '../schema';
 import {
   analyzeScript,
   format,
@@ -108,6 +108,13 @@ interface Run {
 
 const METHODS: readonly OrientationMethod[] = ['lerp', 'nlerp', 'slerp', 'squad', 'bezier'];
 
+/**
+ * The compiled scene is checked with the store's remembering validator: curves and objects the
+ * script leaves as they are were accepted when they entered the store (or by an earlier compile)
+ * and are not checked again; the objects an actor rewrote are new values and are checked whole.
+ */
+const validateCompiled = createSceneValidator();
+
 /** Compile a script against a scene; never throws for any string. */
 export function compileScript(source: string, scene: Scene): CompileResult {
   const analysis = analyzeScript(source);
@@ -137,6 +144,7 @@ export function compileScript(source: string, scene: Scene): CompileResult {
     );
   }
 
+  const bound = new Set<MovingObject>();
   for (const actor of analysis.actors) {
     if (actor.kind === 'camera') {
       unsupported(
@@ -161,19 +169,18 @@ export function compileScript(source: string, scene: Scene): CompileResult {
       error(actor.from, actor.to, `no object named or with id "${actor.target}" in the scene`);
       continue;
     }
-    if ([...objectOf.values()].includes(object)) {
+    if (bound.has(object)) {
       error(actor.from, actor.to, `object "${actor.target}" already has an actor`);
       continue;
     }
+    bound.add(object);
     objectOf.set(actor.name, object);
   }
 
+  const actorNamed = new Map(analysis.actors.map((a) => [a.name, a]));
   const runsOf = new Map<string, Run[]>();
   for (const statement of analysis.statements) {
-    const actor =
-      statement.actor === null
-        ? undefined
-        : analysis.actors.find((a) => a.name === statement.actor);
+    const actor = statement.actor === null ? undefined : actorNamed.get(statement.actor);
     if (!actor || actor.kind !== 'object') continue;
     if (statement.kind === 'look-at') {
       unsupported(
@@ -229,7 +236,7 @@ export function compileScript(source: string, scene: Scene): CompileResult {
     },
     objects: scene.objects.map((o) => replaced.get(o.id) ?? o),
   };
-  const valid = validateScene(compiled);
+  const valid = validateCompiled(compiled);
   if (!valid.ok) {
     error(0, 0, `the compiled scene is not valid: ${valid.issues[0].message}`);
     return fail();
@@ -251,7 +258,16 @@ function withObjects(
 ): CompiledStatement[] {
   void actors;
   return statements.map((s) => ({
-    ...s,
+    index: s.index,
+    kind: s.kind,
+    actor: s.actor,
+    from: s.from,
+    to: s.to,
+    line: s.line,
+    column: s.column,
+    runs: s.runs,
+    start: s.start,
+    end: s.end,
     objectId: s.actor === null ? null : (objectOf.get(s.actor)?.id ?? null),
     note: notes.get(s.index) ?? null,
   }));
@@ -399,15 +415,21 @@ function compileActor(
         methodLine = at(turn).line;
       }
       const { start, end } = turn.run;
+      // A constant turn is evaluated in its own scope; an animated one in a copy with the time
+      // variables, made once per turn and updated per sample.
+      const scope = effect.animated ? new Map<string, Dual>(effect.scope) : effect.scope;
       const quaternionAt = (frame: number): Quaternion => {
-        const scope = new Map<string, Dual>(effect.scope);
-        const local = end > start ? (frame - start) / (end - start) : 0;
-        scope.set('t', { value: local, slope: 0 });
-        scope.set('frame', { value: frame, slope: 0 });
-        if (speed) scope.set('s', { value: speed.position(frame / frames), slope: 0 });
-        const [x, y, z] = effect.angles.map(
-          (a) => evaluate(a, scope, budget, 'an angle').value,
-        ) as [number, number, number];
+        if (effect.animated) {
+          const variables = scope as Map<string, Dual>;
+          const local = end > start ? (frame - start) / (end - start) : 0;
+          variables.set('t', { value: local, slope: 0 });
+          variables.set('frame', { value: frame, slope: 0 });
+          if (speed) variables.set('s', { value: speed.position(frame / frames), slope: 0 });
+        }
+        const [ax, ay, az] = effect.angles;
+        const x = evaluate(ax, scope, budget, 'an angle').value;
+        const y = evaluate(ay, scope, budget, 'an angle').value;
+        const z = evaluate(az, scope, budget, 'an angle').value;
         return fromEuler({
           x: toRadians(degrees(x)),
           y: toRadians(degrees(y)),
@@ -530,8 +552,8 @@ function easeOf(follow: FollowRun, phase: Run | null, budget: Budget): CompiledE
       }
     }
     case 'formula': {
+      const scope = new Map<string, Dual>(ease.scope);
       const at = (t: number): Dual => {
-        const scope = new Map<string, Dual>(ease.scope);
         scope.set('t', { value: t, slope: 1 });
         scope.set('frame', { value: start + t * (end - start), slope: end - start });
         return evaluate(ease.expression, scope, budget, 'the ease');

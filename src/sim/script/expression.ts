@@ -15,6 +15,7 @@
  * (1/0, sqrt(−1)) is an error naming the expression, never a NaN in the scene.
  */
 import type { SyntaxNode } from '@lezer/common';
+import { childNamed, childrenNamed } from './syntax-nodes';
 
 export type Expression =
   | { readonly kind: 'number'; readonly value: number; readonly from: number; readonly to: number }
@@ -79,17 +80,17 @@ export function readExpression(node: SyntaxNode, source: string, depth = 0): Exp
     case 'VariableName':
       return { kind: 'variable', name: text(inner), from, to };
     case 'Parenthesized': {
-      const child = inner.getChild('Expression');
+      const child = childNamed(inner, 'Expression');
       if (!child) throw new ScriptError('empty parentheses', from, to);
       return readExpression(child, source, depth + 1);
     }
     case 'Unary': {
-      const child = inner.getChild('Expression');
+      const child = childNamed(inner, 'Expression');
       if (!child) throw new ScriptError('missing operand', from, to);
       return { kind: 'unary', operand: readExpression(child, source, depth + 1), from, to };
     }
     case 'Binary': {
-      const [left, right] = inner.getChildren('Expression');
+      const [left, right] = childrenNamed(inner, 'Expression');
       if (!left || !right) throw new ScriptError('missing operand', from, to);
       let operator = '+';
       for (let child = inner.firstChild; child; child = child.nextSibling) {
@@ -105,8 +106,10 @@ export function readExpression(node: SyntaxNode, source: string, depth = 0): Exp
       };
     }
     case 'Call': {
-      const name = inner.getChild('FunctionName');
-      const args = inner.getChildren('Expression').map((a) => readExpression(a, source, depth + 1));
+      const name = childNamed(inner, 'FunctionName');
+      const args = childrenNamed(inner, 'Expression').map((a) =>
+        readExpression(a, source, depth + 1),
+      );
       return { kind: 'call', name: name ? text(name) : '', args, from, to };
     }
     default:

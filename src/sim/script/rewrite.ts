@@ -17,6 +17,7 @@
  * range, a statement that never runs, or times that are not finite or end before they start.
  */
 import type { SyntaxNode } from '@lezer/common';
+import { childNamed, childrenNamed } from './syntax-nodes';
 import { actionOf, analyzeScript, format } from './analyze';
 
 export type RewriteResult =
@@ -63,14 +64,14 @@ export function rewriteStatementTiming(
   const delta = newStart - oldStart;
 
   if (action.name === 'Phases') {
-    const [until, from] = action.getChildren('Expression');
+    const [until, from] = childrenNamed(action, 'Expression');
     if (!until || !from) return { ok: false, reason: 'incomplete accelerate statement' };
     replace(until, newStart);
     replace(from, newEnd);
     return { ok: true, source: apply(source, edits) };
   }
 
-  const timing = action.getChild('Timing');
+  const timing = childNamed(action, 'Timing');
   if (!timing) {
     const text =
       newEnd > newStart
@@ -79,17 +80,17 @@ export function rewriteStatementTiming(
     edits.push({ from: timingInsertionPoint(action), to: timingInsertionPoint(action), text });
     return { ok: true, source: apply(source, edits) };
   }
-  const fromTo = timing.getChild('FromTo');
+  const fromTo = childNamed(timing, 'FromTo');
   if (fromTo) {
-    const [a, b] = fromTo.getChildren('Expression');
+    const [a, b] = childrenNamed(fromTo, 'Expression');
     if (!a || !b) return { ok: false, reason: 'incomplete from … to' };
     replace(a, newStart);
     replace(b, newEnd);
     return { ok: true, source: apply(source, edits) };
   }
-  const position = timing.getChild('Position');
-  const forNode = timing.getChild('For');
-  const byNode = timing.getChild('By');
+  const position = childNamed(timing, 'Position');
+  const forNode = childNamed(timing, 'For');
+  const byNode = childNamed(timing, 'By');
   if (position) {
     const edit = rewritePosition(position, source, delta, newStart);
     if (edit) edits.push(edit);
@@ -97,10 +98,10 @@ export function rewriteStatementTiming(
     edits.push({ from: timing.from, to: timing.from, text: `at ${format(newStart)} ` });
   }
   if (forNode) {
-    const d = forNode.getChild('Expression');
+    const d = childNamed(forNode, 'Expression');
     if (d) replace(d, newEnd - newStart);
   } else if (byNode) {
-    const f = byNode.getChild('Expression');
+    const f = childNamed(byNode, 'Expression');
     if (f) replace(f, newEnd);
   } else if (newEnd > newStart) {
     edits.push({ from: timing.to, to: timing.to, text: ` for ${format(newEnd - newStart)}` });
@@ -126,7 +127,7 @@ function rewritePosition(
 ): Edit | null {
   const kind = position.firstChild;
   if (!kind) return null;
-  const expression = kind.getChild('Expression');
+  const expression = childNamed(kind, 'Expression');
   const relative = (base: 'at' | 'with previous' | 'after previous', offset: number): string => {
     if (base === 'at') return offset >= 0 ? `at += ${format(offset)}` : `at -= ${format(-offset)}`;
     if (offset === 0) return base;
@@ -146,7 +147,7 @@ function rewritePosition(
     }
     case 'WithPrevious':
     case 'AfterPrevious': {
-      const offsetNode = kind.getChild('Offset');
+      const offsetNode = childNamed(kind, 'Offset');
       let oldOffset = 0;
       if (offsetNode) {
         const sign =
@@ -154,7 +155,7 @@ function rewritePosition(
           source.slice(offsetNode.firstChild.from, offsetNode.firstChild.to) === '-'
             ? -1
             : 1;
-        oldOffset = sign * offsetValue(offsetNode.getChild('Expression'), source);
+        oldOffset = sign * offsetValue(childNamed(offsetNode, 'Expression'), source);
       }
       return {
         from: kind.from,
