@@ -412,3 +412,26 @@ describe('createArcLengthParametrization: degenerate input', () => {
     expect(total).toBeLessThan(201);
   });
 });
+
+describe('a curve so small that its cell model underflows', () => {
+  it('answers u(L/2) on a closed Bézier of length 2.6e-23 (a Newton step divided 0 by 0: NaN)', () => {
+    const e = 1.4229906597824645e-23;
+    const curve = createSpline({
+      type: 'bezier',
+      points: [
+        [e, 0, 0],
+        [e, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ],
+      closed: true,
+    });
+    const path = createArcLengthParametrization(curve);
+    const u = path.parameterAtArcLength((path.length / 2) as ArcLength);
+    expect(u).toBeGreaterThanOrEqual(0);
+    expect(u).toBeLessThanOrEqual(1);
+    expect(path.arcLengthAt(u) / path.length).toBeCloseTo(0.5, 9);
+  });
+});

@@ -73,7 +73,7 @@ describe('samplePath', () => {
 });
 
 describe('parameterAt', () => {
-  it('where u(s) is NaN (a closed Bézier of length 2.6e-23, found by the properties), falls back to s/L', () => {
+  it('on a closed Bézier of length 2.6e-23 (found by the properties; u(s) was NaN there), stays in [0, 1]', () => {
     const curve = createSpline({
       type: 'bezier',
       points: [
@@ -87,7 +87,6 @@ describe('parameterAt', () => {
       closed: true,
     });
     const path = parametrize(curve);
-    expect(Number.isNaN(path.parameterAtArcLength((path.length / 2) as never))).toBe(true);
     const u = parameterAt(path, path.length / 2);
     expect(u).toBeGreaterThanOrEqual(0);
     expect(u).toBeLessThanOrEqual(1);

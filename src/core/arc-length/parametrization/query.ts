@@ -181,6 +181,11 @@ export class CellTable implements ArcLengthParametrization {
     } else {
       t = solveNearCusp(table, o, kind, sigma, target);
     }
+    // A cell whose model underflows (a curve of length ~1e-23: its S′ and residuals are
+    // subnormal, and a Newton step divides 0 by 0) has no usable step: the bracketed solve, and
+    // failing that the cell's linear guess, answer instead of NaN.
+    if (t !== t) t = solveNearCusp(table, o, kind, sigma, target);
+    if (t !== t) t = 2 * sigma - 1;
     return (table[o + CELL_MIDPOINT] as number) + radius * t;
   }
 }
