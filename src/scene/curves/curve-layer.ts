@@ -74,6 +74,27 @@ export function tangentHandlesOf(spec: CurveSpec): readonly Vec3[] {
 const SAMPLES_PER_SEGMENT = 48;
 const MAX_SAMPLES = 8192;
 
+/**
+ * Line samples (segments of the drawn polyline) of a curve. A piecewise curve gets
+ * SAMPLES_PER_SEGMENT per segment. One Bézier of degree d ('single' mode, d = n − 1, one more
+ * when closed) is one segment, however many points it has: its basis functions B_{i,d}(u) have
+ * width ~ √(u(1 − u)/d), so its features are ~1/√d wide in u and it gets 48·⌈√d⌉ samples, not
+ * 48·d (each sample is an O(d²) de Casteljau evaluation, so that was O(d³) per redraw: degree 40
+ * drew 1,920 samples, now 336). Chord error (largest distance from the curve to its polyline),
+ * measured on zigzag, spiral and random control points up to degree 40: at most 1/1,000 of the
+ * control points' extent (worst 9.6e-4, a 41-point spiral), under a pixel when the curve spans a
+ * 1,000-pixel view (tests/browser/scene/curves/curve-layer.test.ts).
+ */
+export function lineSamplesOf(spec: CurveSpec): number {
+  const n = spec.points.length;
+  if (spec.type === 'bezier' && spec.bezier.mode === 'single') {
+    const degree = Math.max(1, n - 1 + (spec.closed ? 1 : 0));
+    return Math.min(MAX_SAMPLES, SAMPLES_PER_SEGMENT * Math.ceil(Math.sqrt(degree)));
+  }
+  const segments = Math.max(1, n - (spec.closed ? 0 : 1));
+  return Math.min(MAX_SAMPLES, SAMPLES_PER_SEGMENT * segments);
+}
+
 export interface CurveLayer extends CameraAwareLayer {
   /** Highlights one handle (UI selection, not part of the scene). */
   setSelectedPoint(curveId: string | null, pointIndex: number | null): void;
@@ -109,8 +130,7 @@ function positionsOfCurve(spec: CurveSpec): Float32Array {
   if (spec.points.length === 0) return new Float32Array(0);
   if (spec.points.length === 1) return new Float32Array(spec.points[0]!);
   const curve = curveOf(spec);
-  const segments = Math.max(1, spec.points.length - (spec.closed ? 0 : 1));
-  const samples = Math.min(MAX_SAMPLES, SAMPLES_PER_SEGMENT * segments);
+  const samples = lineSamplesOf(spec);
   const out = new Float32Array((samples + 1) * 3);
   for (let i = 0; i <= samples; i += 1) {
     const p = curve.point(i / samples);

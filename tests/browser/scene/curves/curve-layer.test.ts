@@ -9,8 +9,11 @@ import type { Scene } from '../../../../src/sim/scene';
 import {
   createCurveLayer,
   HANDLE_COLOR,
+  lineSamplesOf,
   SELECTED_HANDLE_COLOR,
 } from '../../../../src/scene/curves/curve-layer';
+import { createCurveSpec } from '../../../../src/sim/default-scene';
+import type { Vec3 } from '../../../../src/core/vector';
 import { Viewport } from '../../../../src/scene/viewport';
 
 let viewport: Viewport | null = null;
@@ -101,5 +104,87 @@ describe('curve layer', () => {
       selectedObjectId: null,
     });
     expect(named(layer, `curve ${spec.id}`)).toBeUndefined();
+  });
+
+  describe('one Bézier of high degree (one segment, 48·⌈√degree⌉ samples)', () => {
+    /** Control points of the three test shapes, n of them, extent about 4. */
+    const shapes = (n: number): Record<string, Vec3[]> => {
+      let seed = 1;
+      const random = (): number => {
+        seed = (seed * 16807) % 2147483647;
+        return seed / 2147483647;
+      };
+      const range = Array.from({ length: n }, (_, i) => i);
+      return {
+        zigzag: range.map((i) => [(i / (n - 1)) * 4, i % 2 ? 1 : -1, 0]),
+        spiral: range.map((i) => [Math.cos(i * 1.3) * 2, i / n, Math.sin(i * 1.3) * 2]),
+        random: range.map(() => [random() * 4 - 2, random() * 4 - 2, random() * 4 - 2]),
+      };
+    };
+    const extentOf = (points: readonly Vec3[]): number => {
+      let extent = 0;
+      for (const p of points)
+        for (const q of points)
+          extent = Math.max(extent, Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+      return extent;
+    };
+    /** Largest distance from the curve (40 points per drawn segment) to the drawn polyline. */
+    const chordError = (curve: { point(u: number): Vec3 }, line: Float32Array): number => {
+      const segments = line.length / 3 - 1;
+      let worst = 0;
+      for (let i = 0; i < segments; i++) {
+        const a = new Vector3().fromArray(line, i * 3);
+        const b = new Vector3().fromArray(line, i * 3 + 3);
+        const ab = b.clone().sub(a);
+        for (let k = 1; k < 40; k++) {
+          const p = new Vector3(...curve.point((i + k / 40) / segments));
+          const t = Math.min(
+            1,
+            Math.max(0, p.clone().sub(a).dot(ab) / Math.max(ab.lengthSq(), 1e-300)),
+          );
+          worst = Math.max(worst, p.distanceTo(a.clone().addScaledVector(ab, t)));
+        }
+      }
+      return worst;
+    };
+
+    it('draws 48·⌈√degree⌉ samples: 336 for degree 40 (was 48 per point, 1,920)', () => {
+      const single = (n: number, closed = false) =>
+        createCurveSpec({
+          points: shapes(n).spiral,
+          type: 'bezier',
+          closed,
+          bezier: { mode: 'single' },
+        });
+      expect(lineSamplesOf(single(41))).toBe(48 * 7);
+      expect(lineSamplesOf(single(4))).toBe(48 * 2);
+      expect(lineSamplesOf(single(2))).toBe(48);
+      expect(lineSamplesOf(single(40, true))).toBe(48 * 7); // closed: degree n
+      // A piecewise cubic keeps 48 per segment.
+      const piecewise = createCurveSpec({
+        points: shapes(41).spiral,
+        type: 'bezier',
+        bezier: { mode: 'piecewise-cubic' },
+      });
+      expect(lineSamplesOf(piecewise)).toBe(48 * 40);
+      const scene = defaultScene();
+      const spec = single(41);
+      const { layer } = draw({ ...scene, curves: [spec], objects: [] });
+      expect(layer.sampleCount(spec.id)).toBe(48 * 7 + 1);
+    });
+
+    for (const n of [8, 16, 41]) {
+      it(`follows a ${n}-point Bézier within 1/1,000 of its extent`, () => {
+        const scene = defaultScene();
+        for (const [name, points] of Object.entries(shapes(n))) {
+          const spec = createCurveSpec({ points, type: 'bezier', bezier: { mode: 'single' } });
+          const { layer } = draw({ ...scene, curves: [spec], objects: [] });
+          const error = chordError(curveOf(spec), layer.linePositions(spec.id));
+          expect(error / extentOf(points), name).toBeLessThan(1e-3);
+          viewport?.dispose();
+          viewport = null;
+        }
+      });
+    }
   });
 });
