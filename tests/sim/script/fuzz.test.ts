@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { compileScript, type CompileResult } from '../../../src/sim/script';
+import type { Scene } from '../../../src/sim/scene';
 import { twoObjectScene } from './fixtures';
 
 /** A deterministic stream in [0, 1) (32-bit LCG), so a failure names its case number. */
@@ -110,18 +111,43 @@ const CORPUS = [
   'actor A is object "Ball"\nactor C is camera "Main"\nC: look at A\nA: morph Star to Circle for 30\nA: orient by frenet',
 ];
 
-function checkResult(result: CompileResult, source: string): void {
-  expect(typeof result.ok).toBe('boolean');
+/**
+ * What is wrong with a result (null: nothing). Checked in plain code and asserted once per test:
+ * an `expect` per diagnostic cost more than the compile itself (~1 ms a case).
+ */
+function problemOf(result: CompileResult, source: string): string | null {
+  if (typeof result.ok !== 'boolean') return 'ok is not a boolean';
   for (const d of result.diagnostics) {
-    expect(Number.isInteger(d.line) && d.line >= 1).toBe(true);
-    expect(Number.isInteger(d.column) && d.column >= 1).toBe(true);
-    expect(d.from).toBeGreaterThanOrEqual(0);
-    expect(d.from).toBeLessThanOrEqual(source.length);
+    if (!(Number.isInteger(d.line) && d.line >= 1)) return `line ${d.line}`;
+    if (!(Number.isInteger(d.column) && d.column >= 1)) return `column ${d.column}`;
+    if (!(d.from >= 0 && d.from <= source.length)) return `from ${d.from}`;
   }
   if (result.ok) {
     const json = JSON.stringify(result.scene);
-    expect(json.includes('null') && /NaN|Infinity/.test(json)).toBe(false);
+    if (json.includes('null') && /NaN|Infinity/.test(json))
+      return 'a non-finite number in the scene';
   }
+  return null;
+}
+
+/** Compile every source; the failures, each with its case number and source. */
+function fuzz(sources: Iterable<string>, scene: Scene): { failures: string[]; compiled: number } {
+  const failures: string[] = [];
+  let compiled = 0;
+  let index = 0;
+  for (const source of sources) {
+    let problem: string | null;
+    try {
+      const result = compileScript(source, scene);
+      if (result.ok) compiled++;
+      problem = problemOf(result, source);
+    } catch (error) {
+      problem = `uncaught ${String(error)}`;
+    }
+    if (problem !== null) failures.push(`case ${index}: ${problem} in ${JSON.stringify(source)}`);
+    index++;
+  }
+  return { failures, compiled };
 }
 
 function mutate(source: string, next: () => number): string {
@@ -152,13 +178,15 @@ describe('motion-script fuzz', () => {
     { timeout: 60_000 },
     () => {
       const next = random(2026);
-      for (let c = 0; c < 5000; c++) {
-        const count = 1 + Math.floor(next() * 16);
-        const parts: string[] = [];
-        for (let i = 0; i < count; i++) parts.push(TOKENS[Math.floor(next() * TOKENS.length)]!);
-        const source = parts.join(next() < 0.5 ? ' ' : '\n');
-        checkResult(compileScript(source, scene), source);
+      function* sources() {
+        for (let c = 0; c < 5000; c++) {
+          const count = 1 + Math.floor(next() * 16);
+          const parts: string[] = [];
+          for (let i = 0; i < count; i++) parts.push(TOKENS[Math.floor(next() * TOKENS.length)]!);
+          yield parts.join(next() < 0.5 ? ' ' : '\n');
+        }
       }
+      expect(fuzz(sources(), scene).failures).toEqual([]);
     },
   );
 
@@ -167,13 +195,11 @@ describe('motion-script fuzz', () => {
     { timeout: 60_000 },
     () => {
       const next = random(1981);
-      let compiled = 0;
-      for (let c = 0; c < 5000; c++) {
-        const source = mutate(CORPUS[c % CORPUS.length]!, next);
-        const result = compileScript(source, scene);
-        checkResult(result, source);
-        if (result.ok) compiled++;
+      function* sources() {
+        for (let c = 0; c < 5000; c++) yield mutate(CORPUS[c % CORPUS.length]!, next);
       }
+      const { failures, compiled } = fuzz(sources(), scene);
+      expect(failures).toEqual([]);
       // The mutations keep enough scripts valid that the compiler, not only the parser, is fuzzed.
       expect(compiled).toBeGreaterThan(100);
     },
