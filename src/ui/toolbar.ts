@@ -36,28 +36,11 @@ export interface ToolbarActions {
   copyEmbedCode(): void;
 }
 
-export function mountToolbar(
-  container: HTMLElement,
-  store: SceneStore,
-  editor: EditorState,
-  actions: ToolbarActions,
-): Panel {
-  const root = element('div', {
-    className: 'toolbar',
-    attributes: { role: 'toolbar', 'aria-label': 'Editor tools' },
-  });
-  const curveId = (): string | null => activeCurveId(store.scene, editor.selection.curveId);
-  const editCurve = (
-    change: (scene: Scene, id: string) => Scene,
-    coalesce?: string,
-  ): CommitResult | undefined => {
-    const id = curveId();
-    if (id === null) return undefined;
-    return store.update((scene) => change(scene, id), coalesce ? { coalesce } : undefined);
-  };
-
-  // A family the curve cannot take (one Bézier above the cap) is refused here, with the
-  // alternative offered as a button, instead of freezing the tab or failing silently.
+/**
+ * The curve family select. A family the curve cannot take (one Bézier above the cap) is refused
+ * here, with the alternative offered as a button, instead of freezing the tab or failing silently.
+ */
+function buildCurveType(store: SceneStore, editor: EditorState, rerender: () => void) {
   const typeMessage = element('span', {
     className: 'field__message',
     attributes: { role: 'alert', 'data-test': 'curve-type-message' },
@@ -87,8 +70,92 @@ export function mountToolbar(
       typeOffer.hidden = false;
       offered = choice.offer.scene;
     }
-    render();
+    rerender();
   });
+  return { select: type, message: typeMessage, offer: typeOffer };
+}
+
+/** The example scenes of the lessons, opened as one undoable step. */
+function buildExamples(actions: ToolbarActions): HTMLSelectElement {
+  const examples = element('select', {
+    className: 'select',
+    attributes: {
+      'aria-label': 'Open an example scene',
+      title: 'Open an example scene (undoable)',
+    },
+    children: [
+      element('option', { text: 'Examples…', attributes: { value: '' } }),
+      ...sampleScenes.map((example) =>
+        element('option', {
+          text: example.title,
+          attributes: { value: example.id, title: example.description },
+        }),
+      ),
+    ],
+  });
+  examples.addEventListener('change', () => {
+    const example = sampleScenes.find((e) => e.id === examples.value);
+    examples.value = '';
+    if (example) actions.openExample(example);
+  });
+
+  return examples;
+}
+
+/** The toolbar's buttons, each with its shortcut in the tooltip. */
+function buildButtons(editor: EditorState, actions: ToolbarActions) {
+  const draw = button(
+    'Draw',
+    'Draw mode: click the work plane to add points (D, Esc to leave)',
+    () => editor.setDrawMode(!editor.drawMode),
+    { className: 'button button--toggle' },
+  );
+  draw.dataset.test = 'draw';
+  const newCurve = button('New curve', 'Start a new curve and draw its points (N)', () =>
+    actions.newCurve(),
+  );
+  newCurve.dataset.test = 'new-curve';
+  const deleteCurve = button('Delete curve', 'Delete this curve and the objects on it', () =>
+    actions.deleteCurve(),
+  );
+  const insert = button('Insert', 'Insert a point after the selected one (I)', () =>
+    actions.insertPoint(),
+  );
+  const remove = button('Delete', 'Delete the selected point (Delete)', () =>
+    actions.deletePoint(),
+  );
+  const undo = button('Undo', 'Undo (Ctrl+Z)', () => actions.undo());
+  const redo = button('Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => actions.redo());
+  const copyLink = button('Copy link', 'Copy a link to this exact scene', () => actions.copyLink());
+  copyLink.dataset.test = 'copy-link';
+  const copyEmbed = button('Embed', 'Copy the <iframe> code that embeds this scene', () =>
+    actions.copyEmbedCode(),
+  );
+  return { draw, newCurve, deleteCurve, insert, remove, undo, redo, copyLink, copyEmbed };
+}
+
+export function mountToolbar(
+  container: HTMLElement,
+  store: SceneStore,
+  editor: EditorState,
+  actions: ToolbarActions,
+): Panel {
+  const root = element('div', {
+    className: 'toolbar',
+    attributes: { role: 'toolbar', 'aria-label': 'Editor tools' },
+  });
+  const curveId = (): string | null => activeCurveId(store.scene, editor.selection.curveId);
+  const editCurve = (
+    change: (scene: Scene, id: string) => Scene,
+    coalesce?: string,
+  ): CommitResult | undefined => {
+    const id = curveId();
+    if (id === null) return undefined;
+    return store.update((scene) => change(scene, id), coalesce ? { coalesce } : undefined);
+  };
+
+  const curveType = buildCurveType(store, editor, () => render());
+  const type = curveType.select;
   const closed = element('input', { attributes: { type: 'checkbox' } });
   closed.addEventListener('change', () =>
     editCurve((scene, id) => setClosed(scene, id, closed.checked)),
@@ -131,55 +198,9 @@ export function mountToolbar(
   const through = element('input', { attributes: { type: 'checkbox' } });
   through.addEventListener('change', () => editor.setPlaneThroughSelected(through.checked));
 
-  const draw = button(
-    'Draw',
-    'Draw mode: click the work plane to add points (D, Esc to leave)',
-    () => editor.setDrawMode(!editor.drawMode),
-    { className: 'button button--toggle' },
-  );
-  draw.dataset.test = 'draw';
-  const newCurve = button('New curve', 'Start a new curve and draw its points (N)', () =>
-    actions.newCurve(),
-  );
-  newCurve.dataset.test = 'new-curve';
-  const deleteCurve = button('Delete curve', 'Delete this curve and the objects on it', () =>
-    actions.deleteCurve(),
-  );
-  const insert = button('Insert', 'Insert a point after the selected one (I)', () =>
-    actions.insertPoint(),
-  );
-  const remove = button('Delete', 'Delete the selected point (Delete)', () =>
-    actions.deletePoint(),
-  );
-  const undo = button('Undo', 'Undo (Ctrl+Z)', () => actions.undo());
-  const redo = button('Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => actions.redo());
-  const copyLink = button('Copy link', 'Copy a link to this exact scene', () => actions.copyLink());
-  copyLink.dataset.test = 'copy-link';
-  const copyEmbed = button('Embed', 'Copy the <iframe> code that embeds this scene', () =>
-    actions.copyEmbedCode(),
-  );
-
-  const examples = element('select', {
-    className: 'select',
-    attributes: {
-      'aria-label': 'Open an example scene',
-      title: 'Open an example scene (undoable)',
-    },
-    children: [
-      element('option', { text: 'Examples…', attributes: { value: '' } }),
-      ...sampleScenes.map((example) =>
-        element('option', {
-          text: example.title,
-          attributes: { value: example.id, title: example.description },
-        }),
-      ),
-    ],
-  });
-  examples.addEventListener('change', () => {
-    const example = sampleScenes.find((e) => e.id === examples.value);
-    examples.value = '';
-    if (example) actions.openExample(example);
-  });
+  const { draw, newCurve, deleteCurve, insert, remove, undo, redo, copyLink, copyEmbed } =
+    buildButtons(editor, actions);
+  const examples = buildExamples(actions);
 
   const group = (label: string, ...children: HTMLElement[]): HTMLElement =>
     element('div', {
@@ -194,8 +215,8 @@ export function mountToolbar(
     group(
       'Curve',
       labelled('Curve', type, { id: 'toolbar-curve-type' }),
-      typeMessage,
-      typeOffer,
+      curveType.message,
+      curveType.offer,
       tensionField,
       orderField.element,
       clampedField,
