@@ -1,10 +1,13 @@
 /**
  * Smoothing benchmark: every smoother of core/smoothing on one capture of 10⁵ samples (a 3D
  * Lissajous path at 100 Hz with Gaussian noise and spikes, seed 1), milliseconds per call as the
- * median of 15 timed calls after 5 untimed warm-ups, in both forms: channels (three
- * Float64Arrays in and out, `applySmootherToChannels`) and Vec3 tuples (`applySmoother`, which
- * allocates a tuple per sample). Targets (issue 11): ≤ 10 ms for the FIR kernels and the One
- * Euro filter, ≤ 50 ms for the B-spline approximation. Readouts (RMS, response) are not timed:
+ * median of 15 timed calls after 5 untimed warm-ups, in three forms: channels into kept output
+ * arrays (`applySmootherToChannelsInto`, what a panel re-smoothing one capture does), channels
+ * with fresh output arrays (`applySmootherToChannels`) and Vec3 tuples (`applySmoother`, which
+ * allocates a tuple per sample). Orientations (10⁵ quaternions, Gaussian σ = 2) the same way:
+ * `smoothOrientationChannelsInto`, `smoothOrientationChannels`, `smoothOrientations`. Targets
+ * (issue 11): ≤ 10 ms for the FIR kernels and the One Euro filter, ≤ 50 ms for the B-spline
+ * approximation, checked on both channel forms. Readouts (RMS, response) are not timed:
  * they are computed once per change in the app, not per sample.
  * Writes bench/results/smoothing.json: rows { method, form, samples, millis, cpuMillis, target }.
  */
@@ -15,9 +18,15 @@ import { fromAxisAngle } from '../src/core/rotation/axis-angle';
 import {
   applySmoother,
   applySmootherToChannels,
+  applySmootherToChannelsInto,
   channelsOf,
+  createChannels,
+  createQuaternionChannels,
+  quaternionChannelsOf,
   generateCapture,
   kernelWeights,
+  smoothOrientationChannels,
+  smoothOrientationChannelsInto,
   smoothOrientations,
   type Capture,
   type SmootherSpec,
@@ -91,12 +100,21 @@ export const smoothingSuite: BenchmarkSuite = {
       target: number | null;
     };
     const rows: Row[] = [];
+    const out = createChannels(capture.points.length);
     for (const { spec, target } of CASES) {
       let name: string = spec.method;
+      const into = time(() => applySmootherToChannelsInto(out, spec, times, channels));
       const fast = time(() => {
         const result = applySmootherToChannels(spec, times, channels);
         if (typeof result !== 'string') name = result.method;
         return result;
+      });
+      rows.push({
+        method: name,
+        form: 'channels, out given',
+        samples: capture.points.length,
+        ...into,
+        target,
       });
       rows.push({
         method: name,
@@ -116,13 +134,22 @@ export const smoothingSuite: BenchmarkSuite = {
     }
     const orientations = generated.times.map((t) => fromAxisAngle([0.3, 1, 0.2], radians(0.5 * t)));
     const weights = kernelWeights({ shape: 'gaussian', sigma: 2 });
-    rows.push({
+    const orientationChannels = quaternionChannelsOf(orientations);
+    const orientationOut = createQuaternionChannels(orientations.length);
+    const orientationRow = (form: string, target: number | null, run: () => unknown): Row => ({
       method: 'orientations: align, Gaussian σ = 2, renormalize',
-      form: 'Quaternion[]',
+      form,
       samples: orientations.length,
-      ...time(() => smoothOrientations(orientations, weights)),
-      target: 10,
+      ...time(run),
+      target,
     });
+    rows.push(
+      orientationRow('channels, out given', 10, () =>
+        smoothOrientationChannelsInto(orientationOut, orientationChannels, weights),
+      ),
+      orientationRow('channels', 10, () => smoothOrientationChannels(orientationChannels, weights)),
+      orientationRow('Quaternion[]', null, () => smoothOrientations(orientations, weights)),
+    );
     console.log('| method | form | samples | wall ms | CPU ms | target |');
     console.log('|---|---|---:|---:|---:|---:|');
     for (const row of rows) {
@@ -131,8 +158,8 @@ export const smoothingSuite: BenchmarkSuite = {
         `| ${row.method} | ${row.form} | ${row.samples} | ${row.millis.toFixed(2)} | ${row.cpuMillis.toFixed(2)}${flag} | ${row.target ?? ''} |`,
       );
     }
-    const out = join(dirname(fileURLToPath(import.meta.url)), 'results', 'smoothing.json');
-    mkdirSync(dirname(out), { recursive: true });
-    writeFileSync(out, `${JSON.stringify(rows, null, 2)}\n`);
+    const file = join(dirname(fileURLToPath(import.meta.url)), 'results', 'smoothing.json');
+    mkdirSync(dirname(file), { recursive: true });
+    writeFileSync(file, `${JSON.stringify(rows, null, 2)}\n`);
   },
 };

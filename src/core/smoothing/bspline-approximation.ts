@@ -27,11 +27,13 @@ import type { Vec3 } from '../vector';
 import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
 import {
   channelsOf,
+  createChannels,
   pointsOf,
   requireCount,
   requireFiniteChannels,
   requireFiniteSamples,
   requireFiniteTimes,
+  requireOutputChannels,
   type Channels,
 } from './samples';
 
@@ -116,7 +118,20 @@ export function bsplineApproximationChannels(
   channels: Channels,
   options: BSplineApproximationOptions,
 ): BSplineApproximationChannels {
+  return bsplineApproximationChannelsInto(createChannels(channels.x.length), channels, options);
+}
+
+/**
+ * The channel form into `out` (three arrays of the input's length, none an input array; left
+ * unchanged when the fit fails).
+ */
+export function bsplineApproximationChannelsInto(
+  out: Channels,
+  channels: Channels,
+  options: BSplineApproximationOptions,
+): BSplineApproximationChannels {
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const n = requireCount(options.controlPoints, 'controlPoints', 2);
   const order = requireCount(options.order ?? 4, 'order', 2);
   if (order > n) throw new RangeError(`order must be ≤ controlPoints, got ${order} > ${n}`);
@@ -184,9 +199,7 @@ export function bsplineApproximationChannels(
     { length: n },
     (_, i) => [rhs[i * 3]!, rhs[i * 3 + 1]!, rhs[i * 3 + 2]!] as const,
   );
-  const x = new Float64Array(m);
-  const y = new Float64Array(m);
-  const z = new Float64Array(m);
+  const { x, y, z } = out;
   for (let j = 0; j < m; j++) {
     const first = spans[j]! - order + 1;
     let sx = 0;
@@ -206,7 +219,7 @@ export function bsplineApproximationChannels(
   return {
     ok: true,
     method: `B-spline approximation (${n} control points, order ${order})`,
-    channels: { x, y, z },
+    channels: out,
     weights: null,
     ends: clamped ? 'clamped' : 'uniform',
     fallback: null,

@@ -15,7 +15,13 @@ import {
   type ChannelSmoothing,
   type Smoothing,
 } from './linear-smoothing';
-import { requireFiniteChannels, requireFiniteSamples, type Channels } from './samples';
+import {
+  createChannels,
+  requireFiniteChannels,
+  requireFiniteSamples,
+  requireOutputChannels,
+  type Channels,
+} from './samples';
 
 export type ConvolutionEnds = 'lecture' | EndMode;
 
@@ -28,12 +34,28 @@ export function convolveChannels(
   channels: Channels,
   options: ConvolutionOptions,
 ): ChannelSmoothing {
+  return convolveChannelsInto(createChannels(channels.x.length), channels, options);
+}
+
+/** The channel form into `out` (three arrays of the input's length, none an input array). */
+export function convolveChannelsInto(
+  out: Channels,
+  channels: Channels,
+  options: ConvolutionOptions,
+): ChannelSmoothing {
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const ends = options.ends ?? 'shrink';
   const weights = kernelWeights(options.kernel);
   return {
     method: kernelName(options.kernel),
-    channels: filterChannels(channels, weights, ends === 'lecture' ? 'fixed' : ends),
+    channels: filterChannels(
+      channels,
+      weights,
+      ends === 'lecture' ? 'fixed' : ends,
+      [0, 0, 0],
+      out,
+    ),
     weights,
     ends,
     fallback: null,

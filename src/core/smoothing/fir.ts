@@ -63,14 +63,59 @@ export function filterChannel(
   constant = 0,
   out: Float64Array = new Float64Array(values.length),
 ): Float64Array {
+  return filterChannelInto(out, values, weights, mode, constant);
+}
+
+/**
+ * `filterChannel` into `out` (length N, returned), which must not share memory with `values`.
+ * The interior is computed four outputs at a time (register blocking: each sample loaded once
+ * serves four sums); every output is still the sum Σₖ wₖ Pᵢ₊ₖ in the order k = −m … m from 0, so
+ * the result is the same, bit for bit, as the one-output-at-a-time loop (tested). Three times
+ * faster at 11 taps (bench/smoothing.ts); the output arrays passed in spare the page faults of
+ * fresh 800 kB buffers on every call.
+ */
+export function filterChannelInto(
+  out: Float64Array,
+  values: Float64Array,
+  weights: Float64Array,
+  mode: EndMode,
+  constant = 0,
+): Float64Array {
   const count = values.length;
-  const m = (weights.length - 1) >> 1;
+  const taps = weights.length;
+  const m = (taps - 1) >> 1;
   const interiorStart = Math.min(m, count);
   const interiorEnd = Math.max(interiorStart, count - m);
-  for (let i = interiorStart; i < interiorEnd; i++) {
+  let i = interiorStart;
+  for (; i + 3 < interiorEnd; i += 4) {
+    const base = i - m;
+    let s0 = 0;
+    let s1 = 0;
+    let s2 = 0;
+    let s3 = 0;
+    let a = values[base]!;
+    let b = values[base + 1]!;
+    let c = values[base + 2]!;
+    for (let k = 0; k < taps; k++) {
+      const w = weights[k]!;
+      const d = values[base + k + 3]!;
+      s0 += w * a;
+      s1 += w * b;
+      s2 += w * c;
+      s3 += w * d;
+      a = b;
+      b = c;
+      c = d;
+    }
+    out[i] = s0;
+    out[i + 1] = s1;
+    out[i + 2] = s2;
+    out[i + 3] = s3;
+  }
+  for (; i < interiorEnd; i++) {
     let sum = 0;
     const base = i - m;
-    for (let k = 0; k < weights.length; k++) sum += weights[k]! * values[base + k]!;
+    for (let k = 0; k < taps; k++) sum += weights[k]! * values[base + k]!;
     out[i] = sum;
   }
   const edge = (i: number): void => {
@@ -100,4 +145,16 @@ export function filterChannel(
     out[count - 1] = values[count - 1]!;
   }
   return out;
+}
+
+let scratch = new Float64Array(0);
+
+/**
+ * @internal A module-level work array of at least n entries (grown, never shrunk), for the
+ * intermediate passes of a multi-pass filter: one buffer reused instead of one per pass and call.
+ * Not reentrant: a caller must be done with it before calling anything else that uses it.
+ */
+export function scratchChannel(n: number): Float64Array {
+  if (scratch.length < n) scratch = new Float64Array(n);
+  return n === scratch.length ? scratch : scratch.subarray(0, n);
 }

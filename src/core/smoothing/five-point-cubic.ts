@@ -31,7 +31,7 @@
  * end rules apply. O(N).
  */
 import type { Vec3 } from '../vector';
-import { filterChannel, type EndMode } from './fir';
+import { filterChannelInto, type EndMode } from './fir';
 import {
   filterChannels,
   viaChannels,
@@ -39,8 +39,9 @@ import {
   type Smoothing,
 } from './linear-smoothing';
 import {
-  mapEachChannel,
+  createChannels,
   requireFiniteChannels,
+  requireOutputChannels,
   requireFiniteSamples,
   type Channels,
 } from './samples';
@@ -57,13 +58,23 @@ export function fivePointCubicChannels(
   channels: Channels,
   options: FivePointCubicOptions = {},
 ): ChannelSmoothing {
+  return fivePointCubicChannelsInto(createChannels(channels.x.length), channels, options);
+}
+
+/** The channel form into `out` (three arrays of the input's length, none an input array). */
+export function fivePointCubicChannelsInto(
+  out: Channels,
+  channels: Channels,
+  options: FivePointCubicOptions = {},
+): ChannelSmoothing {
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const ends = options.ends ?? 'lecture';
   const base = { method: '5-point cubic', weights: FIVE_POINT_CUBIC_WEIGHTS, ends };
   if (ends !== 'lecture' && ends !== 'lecture-averaged') {
     return {
       ...base,
-      channels: filterChannels(channels, FIVE_POINT_CUBIC_WEIGHTS, ends),
+      channels: filterChannels(channels, FIVE_POINT_CUBIC_WEIGHTS, ends, [0, 0, 0], out),
       fallback: null,
     };
   }
@@ -71,25 +82,43 @@ export function fivePointCubicChannels(
   if (n < 4) {
     return {
       ...base,
-      channels: mapEachChannel(channels, (c) => Float64Array.from(c)),
+      channels: copyChannels(channels, out),
       fallback: `${n} samples: the end rule needs at least 4, samples returned unchanged`,
     };
   }
   const w = Float64Array.from(FIVE_POINT_CUBIC_WEIGHTS);
   return {
     ...base,
-    channels: mapEachChannel(channels, (c) => {
+    channels: eachChannel(channels, out, (c, out) => {
       // Interior by the filter ('fixed' keeps P₀ and Pₙ; indices 1 and n − 2 are set below).
-      const out = n >= 5 ? filterChannel(c, w, 'fixed') : Float64Array.from(c);
+      if (n >= 5) filterChannelInto(out, c, w, 'fixed');
+      else out.set(c);
       // The lecture's parabola through the samples at 0, 2, 3, read at 1: P₂ + (P₀ − P₃)/3.
       const first = c[2]! + (c[0]! - c[3]!) / 3;
       const last = c[n - 3]! + (c[n - 1]! - c[n - 4]!) / 3;
       out[1] = ends === 'lecture' ? first : 0.5 * (first + c[1]!);
       out[n - 2] = ends === 'lecture' ? last : 0.5 * (last + c[n - 2]!);
-      return out;
     }),
     fallback: null,
   };
+}
+
+function copyChannels(channels: Channels, out: Channels): Channels {
+  out.x.set(channels.x);
+  out.y.set(channels.y);
+  out.z.set(channels.z);
+  return out;
+}
+
+function eachChannel(
+  channels: Channels,
+  out: Channels,
+  operation: (channel: Float64Array, out: Float64Array) => void,
+): Channels {
+  operation(channels.x, out.x);
+  operation(channels.y, out.y);
+  operation(channels.z, out.z);
+  return out;
 }
 
 export function fivePointCubic(

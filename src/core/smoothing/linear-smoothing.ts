@@ -5,8 +5,8 @@
  * smoothers that are no convolution (B-spline approximation, One Euro).
  */
 import type { Vec3 } from '../vector';
-import { filterChannel, type EndMode } from './fir';
-import { channelsOf, mapEachChannel, pointsOf, type Channels } from './samples';
+import { filterChannelInto, type EndMode } from './fir';
+import { channelsOf, createChannels, pointsOf, type Channels } from './samples';
 
 export interface Smoothing {
   /** A short name for tables ("3-point average ×2", "Savitzky–Golay 7/2"). */
@@ -28,17 +28,19 @@ export interface ChannelSmoothing extends Omit<Smoothing, 'points'> {
   readonly channels: Channels;
 }
 
-/** @internal All three channels through one FIR filter. */
+/** @internal All three channels through one FIR filter, into `out` (new channels by default). */
 export function filterChannels(
   channels: Channels,
   weights: readonly number[],
   mode: EndMode,
   constant: Vec3 = [0, 0, 0],
+  out: Channels = createChannels(channels.x.length),
 ): Channels {
   const w = Float64Array.from(weights);
-  return mapEachChannel(channels, (channel, axis) =>
-    filterChannel(channel, w, mode, constant[axis]!),
-  );
+  filterChannelInto(out.x, channels.x, w, mode, constant[0]);
+  filterChannelInto(out.y, channels.y, w, mode, constant[1]);
+  filterChannelInto(out.z, channels.z, w, mode, constant[2]);
+  return out;
 }
 
 /** @internal All three coordinates of Vec3 samples through one FIR filter. */

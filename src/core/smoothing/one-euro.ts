@@ -23,9 +23,11 @@ import { requireFinite } from '../errors';
 import type { Vec3 } from '../vector';
 import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
 import {
+  createChannels,
   requireFiniteChannels,
   requireFiniteSamples,
   requireFiniteTimes,
+  requireOutputChannels,
   requirePositive,
   type Channels,
 } from './samples';
@@ -156,8 +158,24 @@ export function oneEuroFilterChannels(
   channels: Channels,
   parameters: OneEuroParameters,
 ): ChannelSmoothing {
+  return oneEuroFilterChannelsInto(createChannels(channels.x.length), times, channels, parameters);
+}
+
+/**
+ * The channel form into `out` (three arrays of the input's length, none an input array). One
+ * pass over the samples for all three coordinates: the time step Tₑ and α(d_cutoff), which do
+ * not depend on the coordinate, are found once per sample (α(d_cutoff) only when Tₑ changes),
+ * with the same arithmetic as `oneEuroAlpha`, so the outputs equal `oneEuroStep`'s bit for bit.
+ */
+export function oneEuroFilterChannelsInto(
+  out: Channels,
+  times: ArrayLike<number>,
+  channels: Channels,
+  parameters: OneEuroParameters,
+): ChannelSmoothing {
   checkParameters(parameters);
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const n = channels.x.length;
   if (times.length !== n) {
     throw new RangeError(`times (${times.length}) and samples (${n}) differ in length`);
@@ -167,32 +185,62 @@ export function oneEuroFilterChannels(
   const beta = parameters.beta;
   const derivativeCutoff = parameters.derivativeCutoff ?? 1;
   const fromFiltered = (parameters.derivativeOf ?? 'filtered') === 'filtered';
-  const filter = (c: Float64Array): Float64Array => {
-    const out = new Float64Array(n);
-    if (n === 0) return out;
-    let value = c[0]!;
-    let raw = c[0]!;
-    let derivative = 0;
+  const { x: cx, y: cy, z: cz } = channels;
+  const { x: ox, y: oy, z: oz } = out;
+  if (n > 0) {
+    let vx = cx[0]!;
+    let vy = cy[0]!;
+    let vz = cz[0]!;
+    let rx = vx;
+    let ry = vy;
+    let rz = vz;
+    let dx = 0;
+    let dy = 0;
+    let dz = 0;
     let time = times[0]!;
-    out[0] = value;
+    let lastPeriod = NaN;
+    let aD = 0;
+    ox[0] = vx;
+    oy[0] = vy;
+    oz[0] = vz;
     for (let i = 1; i < n; i++) {
-      const period = times[i]! - time;
+      const now = times[i]!;
+      const period = now - time;
       if (period > 0) {
-        const x = c[i]!;
-        const aD = oneEuroAlpha(derivativeCutoff, period);
-        derivative = aD * ((x - (fromFiltered ? value : raw)) / period) + (1 - aD) * derivative;
-        const a = oneEuroAlpha(minCutoff + beta * Math.abs(derivative), period);
-        value = a * x + (1 - a) * value;
-        raw = x;
-        time = times[i]!;
+        if (period !== lastPeriod) {
+          aD = oneEuroAlpha(derivativeCutoff, period);
+          lastPeriod = period;
+        }
+        const keep = 1 - aD;
+        const x = cx[i]!;
+        const y = cy[i]!;
+        const z = cz[i]!;
+        dx = aD * ((x - (fromFiltered ? vx : rx)) / period) + keep * dx;
+        dy = aD * ((y - (fromFiltered ? vy : ry)) / period) + keep * dy;
+        dz = aD * ((z - (fromFiltered ? vz : rz)) / period) + keep * dz;
+        // α(f_c) written out as oneEuroAlpha does: r = 2π f_c Tₑ, α = r/(r + 1).
+        const qx = 2 * Math.PI * (minCutoff + beta * Math.abs(dx)) * period;
+        const qy = 2 * Math.PI * (minCutoff + beta * Math.abs(dy)) * period;
+        const qz = 2 * Math.PI * (minCutoff + beta * Math.abs(dz)) * period;
+        const ax = qx / (qx + 1);
+        const ay = qy / (qy + 1);
+        const az = qz / (qz + 1);
+        vx = ax * x + (1 - ax) * vx;
+        vy = ay * y + (1 - ay) * vy;
+        vz = az * z + (1 - az) * vz;
+        rx = x;
+        ry = y;
+        rz = z;
+        time = now;
       }
-      out[i] = value;
+      ox[i] = vx;
+      oy[i] = vy;
+      oz[i] = vz;
     }
-    return out;
-  };
+  }
   return {
     method: `One Euro (${parameters.minCutoff} Hz, β = ${parameters.beta})`,
-    channels: { x: filter(channels.x), y: filter(channels.y), z: filter(channels.z) },
+    channels: out,
     weights: null,
     ends: 'causal',
     fallback: null,

@@ -14,11 +14,10 @@
  */
 import {
   isFiniteQuaternion,
-  normalize,
   requireFiniteQuaternion,
   type Quaternion,
 } from '../rotation/quaternion';
-import { filterChannel, type EndMode } from './fir';
+import { filterChannelInto, type EndMode } from './fir';
 
 export interface OrientationSmoothing {
   readonly orientations: readonly Quaternion[];
@@ -49,29 +48,166 @@ export function alignQuaternionSigns(samples: readonly Quaternion[]): {
   return { orientations: out, flipped };
 }
 
+/** Orientation samples as four component arrays (w, x, y, z): the allocation-free form. */
+export interface QuaternionChannels {
+  readonly w: Float64Array;
+  readonly x: Float64Array;
+  readonly y: Float64Array;
+  readonly z: Float64Array;
+}
+
+/** The channel form's result: the smoothed unit quaternions as channels. */
+export interface OrientationChannelSmoothing {
+  readonly channels: QuaternionChannels;
+  readonly flipped: number;
+  readonly fallbacks: number;
+}
+
+const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
+
+/** Four zero channels of n samples. */
+export function createQuaternionChannels(n: number): QuaternionChannels {
+  return {
+    w: new Float64Array(n),
+    x: new Float64Array(n),
+    y: new Float64Array(n),
+    z: new Float64Array(n),
+  };
+}
+
+/** Quaternion samples as channels (each checked: four finite numbers, else RangeError). */
+export function quaternionChannelsOf(
+  samples: readonly Quaternion[],
+  name = 'orientations',
+): QuaternionChannels {
+  const out = createQuaternionChannels(samples.length);
+  for (let i = 0; i < samples.length; i++) {
+    const q = samples[i]!;
+    if (q.length !== 4 || !isFiniteQuaternion(q)) requireFiniteQuaternion(q, `${name}[${i}]`);
+    out.w[i] = q[0];
+    out.x[i] = q[1];
+    out.y[i] = q[2];
+    out.z[i] = q[3];
+  }
+  return out;
+}
+
+/** Channels as quaternion tuples. */
+export function quaternionsOf(channels: QuaternionChannels): Quaternion[] {
+  const { w, x, y, z } = channels;
+  const out = new Array<Quaternion>(w.length);
+  for (let i = 0; i < w.length; i++) out[i] = [w[i]!, x[i]!, y[i]!, z[i]!];
+  return out;
+}
+
+let alignedWork: QuaternionChannels = createQuaternionChannels(0);
+
+/**
+ * `smoothOrientations` on channels: the same three steps, the same results bit for bit (tested),
+ * with no tuple per sample. Sign alignment and the finiteness check are one pass into a
+ * module-level work array (reused between calls), the four components are filtered into `out`,
+ * and each result is renormalized in place (a zero sum takes the normalized aligned input, or the
+ * aligned input itself when that is zero too, as `smoothOrientations`).
+ */
+export function smoothOrientationChannels(
+  channels: QuaternionChannels,
+  weights: readonly number[],
+  ends: EndMode = 'shrink',
+): OrientationChannelSmoothing {
+  return smoothOrientationChannelsInto(
+    createQuaternionChannels(channels.w.length),
+    channels,
+    weights,
+    ends,
+  );
+}
+
+/** The channel form into `out` (four arrays of the input's length, none an input array). */
+export function smoothOrientationChannelsInto(
+  out: QuaternionChannels,
+  channels: QuaternionChannels,
+  weights: readonly number[],
+  ends: EndMode = 'shrink',
+): OrientationChannelSmoothing {
+  const n = channels.w.length;
+  for (const c of COMPONENTS) {
+    if (channels[c].length !== n) throw new RangeError('channels: w, x, y and z differ in length');
+    if (out[c].length !== n) throw new RangeError(`out: w, x, y and z must have length ${n}`);
+    for (const d of COMPONENTS) {
+      if (out[c] === channels[d]) throw new RangeError('out must not be an input channel');
+      if (c !== d && out[c] === out[d]) throw new RangeError('out: four different arrays');
+    }
+  }
+  if (alignedWork.w.length < n) alignedWork = createQuaternionChannels(n);
+  const aligned = alignedWork;
+  const { w: iw, x: ix, y: iy, z: iz } = channels;
+  const { w: aw, x: ax, y: ay, z: az } = aligned;
+  let flipped = 0;
+  for (let i = 0; i < n; i++) {
+    const w = iw[i]!;
+    const x = ix[i]!;
+    const y = iy[i]!;
+    const z = iz[i]!;
+    if (!Number.isFinite(w) || !Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
+      throw new RangeError(
+        `orientations[${i}] must be four finite numbers [w, x, y, z], got [${w}, ${x}, ${y}, ${z}]`,
+      );
+    }
+    const d = i > 0 ? aw[i - 1]! * w + ax[i - 1]! * x + ay[i - 1]! * y + az[i - 1]! * z : 1;
+    if (d < 0) {
+      flipped++;
+      aw[i] = -w;
+      ax[i] = -x;
+      ay[i] = -y;
+      az[i] = -z;
+    } else {
+      aw[i] = w;
+      ax[i] = x;
+      ay[i] = y;
+      az[i] = z;
+    }
+  }
+  const filter = Float64Array.from(weights);
+  for (const c of COMPONENTS) {
+    const input = n === aligned[c].length ? aligned[c] : aligned[c].subarray(0, n);
+    filterChannelInto(out[c], input, filter, ends);
+  }
+  const { w: ow, x: ox, y: oy, z: oz } = out;
+  let fallbacks = 0;
+  for (let i = 0; i < n; i++) {
+    let w = ow[i]!;
+    let x = ox[i]!;
+    let y = oy[i]!;
+    let z = oz[i]!;
+    let length = Math.sqrt(w * w + x * x + y * y + z * z);
+    if (!(length > 0)) {
+      // The filtered sum has no direction: the aligned input, normalized when it can be.
+      fallbacks++;
+      w = aw[i]!;
+      x = ax[i]!;
+      y = ay[i]!;
+      z = az[i]!;
+      length = Math.sqrt(w * w + x * x + y * y + z * z);
+      if (!(length > 0)) length = 1;
+    }
+    ow[i] = w / length;
+    ox[i] = x / length;
+    oy[i] = y / length;
+    oz[i] = z / length;
+  }
+  return { channels: out, flipped, fallbacks };
+}
+
+/** The tuple form: the same as `smoothOrientationChannels` on `quaternionChannelsOf(samples)`. */
 export function smoothOrientations(
   samples: readonly Quaternion[],
   weights: readonly number[],
   ends: EndMode = 'shrink',
 ): OrientationSmoothing {
-  const { orientations: aligned, flipped } = alignQuaternionSigns(samples);
-  const n = aligned.length;
-  const w = Float64Array.from(weights);
-  const channels = [0, 1, 2, 3].map((c) =>
-    filterChannel(
-      Float64Array.from(aligned, (q) => q[c]!),
-      w,
-      ends,
-    ),
+  const { channels, flipped, fallbacks } = smoothOrientationChannels(
+    quaternionChannelsOf(samples),
+    weights,
+    ends,
   );
-  let fallbacks = 0;
-  const orientations = new Array<Quaternion>(n);
-  for (let i = 0; i < n; i++) {
-    const q = normalize([channels[0]![i]!, channels[1]![i]!, channels[2]![i]!, channels[3]![i]!]);
-    if (q === null) {
-      fallbacks++;
-      orientations[i] = normalize(aligned[i]!) ?? aligned[i]!;
-    } else orientations[i] = q;
-  }
-  return { orientations, flipped, fallbacks };
+  return { orientations: quaternionsOf(channels), flipped, fallbacks };
 }

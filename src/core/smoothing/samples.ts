@@ -80,6 +80,31 @@ export function requireFiniteTimes(times: ArrayLike<number>, name = 'times'): vo
   }
 }
 
+/** Three zero channels of n samples (the `out` of an `…Into` smoother). */
+export function createChannels(n: number): Channels {
+  return { x: new Float64Array(n), y: new Float64Array(n), z: new Float64Array(n) };
+}
+
+/**
+ * Checks the `out` of an `…Into` smoother: three arrays of the input's length, none of them an
+ * input array (filtering in place would read values already overwritten), else RangeError.
+ */
+export function requireOutputChannels(out: Channels, input: Channels, name = 'out'): Channels {
+  const n = input.x.length;
+  if (out.x.length !== n || out.y.length !== n || out.z.length !== n) {
+    throw new RangeError(`${name}: x, y and z must have the input's length ${n}`);
+  }
+  for (const o of [out.x, out.y, out.z]) {
+    if (o === input.x || o === input.y || o === input.z) {
+      throw new RangeError(`${name} must not be an input channel (no filtering in place)`);
+    }
+  }
+  if (out.x === out.y || out.y === out.z || out.x === out.z) {
+    throw new RangeError(`${name}: x, y and z must be three different arrays`);
+  }
+  return out;
+}
+
 /** Vec3 samples as channels. */
 export function channelsOf(points: readonly Vec3[]): Channels {
   const [x, y, z] = toChannels(points);

@@ -24,11 +24,12 @@
  */
 import { householderLeastSquares } from '../fitting/householder-qr';
 import type { Vec3 } from '../vector';
-import { filterChannel, type ExtensionMode } from './fir';
+import { filterChannelInto, type ExtensionMode } from './fir';
 import { viaChannels, type ChannelSmoothing, type Smoothing } from './linear-smoothing';
 import {
-  mapEachChannel,
+  createChannels,
   requireCount,
+  requireOutputChannels,
   requireFiniteChannels,
   requireFiniteSamples,
   type Channels,
@@ -66,17 +67,31 @@ export function leastSquaresReadWeights(
   order: number,
   at: number,
 ): number[] {
+  return leastSquaresReader(nodes, order)(at);
+}
+
+/**
+ * @internal The pseudoinverse of the scaled Vandermonde matrix of `nodes`, computed once, and a
+ * function reading its polynomial at any offset: the same weights as `leastSquaresReadWeights`
+ * (bit for bit), one QR for every offset of a window instead of one per offset.
+ */
+export function leastSquaresReader(
+  nodes: readonly number[],
+  order: number,
+): (at: number) => number[] {
   const scale = Math.max(1, ...nodes.map(Math.abs));
   const design = nodes.map((k) => Array.from({ length: order + 1 }, (_, j) => (k / scale) ** j));
   const identity = nodes.map((_, i) => nodes.map((__, j) => (i === j ? 1 : 0)));
   const pseudoInverse = householderLeastSquares(design, identity).solution;
-  const x = at / scale;
-  const weights = new Array<number>(nodes.length).fill(0);
-  for (let j = 0, power = 1; j <= order; j++, power *= x) {
-    const row = pseudoInverse[j]!;
-    for (let i = 0; i < nodes.length; i++) weights[i]! += power * row[i]!;
-  }
-  return weights;
+  return (at) => {
+    const x = at / scale;
+    const weights = new Array<number>(nodes.length).fill(0);
+    for (let j = 0, power = 1; j <= order; j++, power *= x) {
+      const row = pseudoInverse[j]!;
+      for (let i = 0; i < nodes.length; i++) weights[i]! += power * row[i]!;
+    }
+    return weights;
+  };
 }
 
 function checkWindow(window: number, order: number): number {
@@ -100,7 +115,21 @@ export function savitzkyGolayChannels(
   channels: Channels,
   options: SavitzkyGolayOptions,
 ): ChannelSmoothing {
+  return savitzkyGolayChannelsInto(createChannels(channels.x.length), channels, options);
+}
+
+/**
+ * The channel form into `out` (three arrays of the input's length, none an input array). For
+ * 'interp' the end fit is one pseudoinverse of the window (both ends use the same nodes
+ * 0 … 2m), read at the 2m end offsets once per call, not per channel or sample.
+ */
+export function savitzkyGolayChannelsInto(
+  out: Channels,
+  channels: Channels,
+  options: SavitzkyGolayOptions,
+): ChannelSmoothing {
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const { window, order } = options;
   const m = checkWindow(window, order);
   const mode = options.mode ?? 'interp';
@@ -109,45 +138,40 @@ export function savitzkyGolayChannels(
   const base = { method: `Savitzky–Golay ${window}/${order}`, weights, ends: mode };
   const n = channels.x.length;
   const w = Float64Array.from(weights);
+  const axes = ['x', 'y', 'z'] as const;
   if (mode !== 'interp') {
-    return {
-      ...base,
-      channels: mapEachChannel(channels, (c, axis) => filterChannel(c, w, mode, constant[axis]!)),
-      fallback: null,
-    };
+    axes.forEach((axis, a) => filterChannelInto(out[axis], channels[axis], w, mode, constant[a]!));
+    return { ...base, channels: out, fallback: null };
   }
   if (n < window) {
     const degree = Math.max(0, Math.min(order, n - 1));
     const nodes = Array.from({ length: n }, (_, i) => i);
-    const rows = n === 0 ? [] : nodes.map((i) => leastSquaresReadWeights(nodes, degree, i));
+    const reader = n === 0 ? null : leastSquaresReader(nodes, degree);
+    const rows = reader === null ? [] : nodes.map((i) => reader(i));
+    for (const axis of axes) applyRowsInto(out[axis], 0, channels[axis], rows, 0);
     return {
       ...base,
-      channels: mapEachChannel(channels, (c) => applyRows(c, rows, 0)),
+      channels: out,
       fallback:
         n === 0
           ? null
           : `${n} samples are fewer than the window ${window}: one degree-${degree} least-squares polynomial through all of them`,
     };
   }
-  const nodes = Array.from({ length: window }, (_, i) => i);
-  const headRows = Array.from({ length: m }, (_, i) => leastSquaresReadWeights(nodes, order, i));
-  const tailRows = Array.from({ length: m }, (_, i) =>
-    leastSquaresReadWeights(nodes, order, window - m + i),
+  const reader = leastSquaresReader(
+    Array.from({ length: window }, (_, i) => i),
+    order,
   );
-  return {
-    ...base,
-    channels: mapEachChannel(channels, (c) => {
-      const out = filterChannel(c, w, 'constant');
-      const head = applyRows(c, headRows, 0);
-      const tail = applyRows(c, tailRows, n - window);
-      for (let i = 0; i < m; i++) {
-        out[i] = head[i]!;
-        out[n - m + i] = tail[i]!;
-      }
-      return out;
-    }),
-    fallback: null,
-  };
+  const headRows = Array.from({ length: m }, (_, i) => reader(i));
+  const tailRows = Array.from({ length: m }, (_, i) => reader(window - m + i));
+  for (const axis of axes) {
+    const c = channels[axis];
+    const o = out[axis];
+    filterChannelInto(o, c, w, 'constant');
+    applyRowsInto(o, 0, c, headRows, 0);
+    applyRowsInto(o, n - m, c, tailRows, n - window);
+  }
+  return { ...base, channels: out, fallback: null };
 }
 
 export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOptions): Smoothing {
@@ -155,13 +179,18 @@ export function savitzkyGolay(points: readonly Vec3[], options: SavitzkyGolayOpt
   return viaChannels(points, options, savitzkyGolayChannels);
 }
 
-/** out[r] = Σᵢ rows[r][i] · channel[start + i]. */
-function applyRows(channel: Float64Array, rows: readonly number[][], start: number): Float64Array {
-  const out = new Float64Array(rows.length);
-  rows.forEach((row, r) => {
+/** out[at + r] = Σᵢ rows[r][i] · channel[start + i]. */
+function applyRowsInto(
+  out: Float64Array,
+  at: number,
+  channel: Float64Array,
+  rows: readonly number[][],
+  start: number,
+): void {
+  for (let r = 0; r < rows.length; r++) {
+    const row = rows[r]!;
     let sum = 0;
     for (let i = 0; i < row.length; i++) sum += row[i]! * channel[start + i]!;
-    out[r] = sum;
-  });
-  return out;
+    out[at + r] = sum;
+  }
 }

@@ -10,10 +10,10 @@
  * the samples is kept, n/N of the capture).
  */
 import type { Vec3 } from '../vector';
-import { bsplineApproximation, bsplineApproximationChannels } from './bspline-approximation';
-import { convolve, convolveChannels, type ConvolutionEnds } from './convolution';
+import { bsplineApproximation, bsplineApproximationChannelsInto } from './bspline-approximation';
+import { convolve, convolveChannelsInto, type ConvolutionEnds } from './convolution';
 import type { EndMode } from './fir';
-import { fivePointCubic, fivePointCubicChannels, type FivePointEnds } from './five-point-cubic';
+import { fivePointCubic, fivePointCubicChannelsInto, type FivePointEnds } from './five-point-cubic';
 import type { KernelSpec } from './kernels';
 import type { ChannelSmoothing, Smoothing } from './linear-smoothing';
 import {
@@ -26,12 +26,12 @@ import {
 import {
   oneEuroAlpha,
   oneEuroFilter,
-  oneEuroFilterChannels,
+  oneEuroFilterChannelsInto,
   type OneEuroParameters,
 } from './one-euro';
-import type { Channels } from './samples';
-import { savitzkyGolay, savitzkyGolayChannels, type SavitzkyGolayMode } from './savitzky-golay';
-import { threePointAverage, threePointAverageChannels } from './three-point-average';
+import { createChannels, type Channels } from './samples';
+import { savitzkyGolay, savitzkyGolayChannelsInto, type SavitzkyGolayMode } from './savitzky-golay';
+import { threePointAverage, threePointAverageChannelsInto } from './three-point-average';
 
 export type SmootherSpec =
   | { readonly method: 'three-point'; readonly passes?: number; readonly ends?: EndMode }
@@ -94,21 +94,37 @@ export function applySmootherToChannels(
   times: ArrayLike<number>,
   channels: Channels,
 ): ChannelSmoothing | string {
+  return applySmootherToChannelsInto(createChannels(channels.x.length), spec, times, channels);
+}
+
+/**
+ * The channel form into `out` (three arrays of the input's length, none of them an input array;
+ * RangeError otherwise), which is the result's `channels`. For a panel that smooths the same
+ * capture again on every change of a setting: the output arrays are kept, and a fresh 800 kB
+ * array per coordinate and call (page faults on first touch) was a third to half of a 3-tap
+ * filter's time at 10⁵ samples (bench/smoothing.ts).
+ */
+export function applySmootherToChannelsInto(
+  out: Channels,
+  spec: SmootherSpec,
+  times: ArrayLike<number>,
+  channels: Channels,
+): ChannelSmoothing | string {
   switch (spec.method) {
     case 'three-point':
-      return threePointAverageChannels(channels, spec);
+      return threePointAverageChannelsInto(out, channels, spec);
     case 'five-point-cubic':
-      return fivePointCubicChannels(channels, spec);
+      return fivePointCubicChannelsInto(out, channels, spec);
     case 'savitzky-golay':
-      return savitzkyGolayChannels(channels, spec);
+      return savitzkyGolayChannelsInto(out, channels, spec);
     case 'convolution':
-      return convolveChannels(channels, spec);
+      return convolveChannelsInto(out, channels, spec);
     case 'bspline': {
-      const fit = bsplineApproximationChannels(channels, { ...spec, times });
+      const fit = bsplineApproximationChannelsInto(out, channels, { ...spec, times });
       return fit.ok ? fit : fit.message;
     }
     case 'one-euro':
-      return oneEuroFilterChannels(times, channels, spec);
+      return oneEuroFilterChannelsInto(out, times, channels, spec);
   }
 }
 

@@ -16,11 +16,12 @@
  * Domain: any number of samples (fewer than 3 are returned unchanged by 'fixed'). O(N·n).
  */
 import { binomialCoefficient } from './binomial';
-import { filterChannel, type EndMode } from './fir';
+import { filterChannelInto, scratchChannel, type EndMode } from './fir';
 import { viaChannels, type ChannelSmoothing, type Smoothing } from './linear-smoothing';
 import {
-  mapEachChannel,
+  createChannels,
   requireCount,
+  requireOutputChannels,
   requireFiniteChannels,
   requireFiniteSamples,
   type Channels,
@@ -49,17 +50,36 @@ export function threePointAverageChannels(
   channels: Channels,
   options: ThreePointOptions = {},
 ): ChannelSmoothing {
+  return threePointAverageChannelsInto(createChannels(channels.x.length), channels, options);
+}
+
+/**
+ * The channel form into `out` (returned as the result's `channels`; three arrays of the input's
+ * length, none an input array). The passes alternate between `out` and one module-level work
+ * array, arranged so that the last pass lands in `out`: no array per pass.
+ */
+export function threePointAverageChannelsInto(
+  out: Channels,
+  channels: Channels,
+  options: ThreePointOptions = {},
+): ChannelSmoothing {
   requireFiniteChannels(channels);
+  requireOutputChannels(out, channels);
   const passes = requireCount(options.passes ?? 1, 'passes', 1);
   const ends = options.ends ?? 'fixed';
   const w = Float64Array.from(THREE_POINT_WEIGHTS);
+  const work = passes > 1 ? scratchChannel(channels.x.length) : null;
+  for (const axis of ['x', 'y', 'z'] as const) {
+    let current = channels[axis];
+    for (let pass = 0; pass < passes; pass++) {
+      // Pass j writes to out when passes − 1 − j is even, so the last one (j = passes − 1) does.
+      const target = (passes - 1 - pass) % 2 === 0 ? out[axis] : work!;
+      current = filterChannelInto(target, current, w, ends);
+    }
+  }
   return {
     method: passes === 1 ? '3-point average' : `3-point average ×${passes}`,
-    channels: mapEachChannel(channels, (channel) => {
-      let current = channel;
-      for (let pass = 0; pass < passes; pass++) current = filterChannel(current, w, ends);
-      return current;
-    }),
+    channels: out,
     weights: threePointWeights(passes),
     ends,
     fallback: null,
