@@ -21,6 +21,8 @@ import { createObjectLayer } from '../scene/object-layer';
 import type { OrientationGizmo } from '../scene/orientation/gizmo';
 import { createOrientationLayer } from '../scene/orientation/layer';
 import { createTrailLayer } from '../scene/speed/trail-layer';
+import { createFrameLabLayer, type FrameLabLayer } from '../scene/frames/lab-layer';
+import { createCameraLayer, type CameraLayer } from '../scene/camera/camera-layer';
 import { Viewport, type CameraView } from '../scene/viewport';
 import type { AppContext } from '../ui/context';
 import { element } from '../ui/dom';
@@ -66,6 +68,9 @@ export interface MotionLabHandle {
   beads(set: BeadSet): Vec3[];
   /** Where each moving object was last drawn, in scene order. */
   objectPositions(): Vec3[];
+  /** The frame lab's layer (ribbons, ticks, red flip markers) and the cameras' layer. */
+  readonly frameLab: FrameLabLayer;
+  readonly cameras: CameraLayer;
   /**
    * Total JavaScript milliseconds spent in animation-frame callbacks and their count, and when
    * the first frame was drawn (milliseconds after navigation start, `performance.now()`).
@@ -155,7 +160,21 @@ export async function startApp(
       console.error(error);
     }
   }
+  // Frames and cameras (issue 10): the frame lab, the camera frustums and the camera-view inset.
+  const frameLabLayer = createFrameLabLayer();
+  const cameraLayer = createCameraLayer();
+  layers.push(frameLabLayer, cameraLayer);
   for (const layer of layers) viewport.addLayer(layer);
+  viewport.setInsetSource(() => {
+    const shown = cameraLayer.shown();
+    if (shown === null) return null;
+    return {
+      position: shown.position,
+      orientation: shown.orientation,
+      fovDegrees: shown.fovDegrees,
+      placement: shown.view === 'main' ? 'main' : 'inset',
+    };
+  });
 
   const notify = (message: string, kind: 'info' | 'error' = 'info'): void =>
     kind === 'error' ? notices.error(message) : notices.info(message);
@@ -462,6 +481,8 @@ export async function startApp(
     orientationGizmo: () => orientationGizmo,
     beads: (set) => beadLayer.positions(set),
     objectPositions: () => objectLayer.positions(),
+    frameLab: frameLabLayer,
+    cameras: cameraLayer,
     stats,
     screenPosition(point) {
       const rect = viewport.canvas.getBoundingClientRect();

@@ -18,9 +18,9 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Vec3 } from '../core/vector';
-import type { Scene } from '../sim/scene';
+import type { Quaternion, Scene } from '../sim/scene';
 import type { LayerContext, SceneLayer } from './layer';
-import { fromVector3, toVector3 } from './three-adapter';
+import { fromVector3, toThreeQuaternion, toVector3 } from './three-adapter';
 
 /** A layer that also wants to know the camera just before each render (screen-sized handles). */
 export interface CameraAwareLayer extends SceneLayer {
@@ -36,6 +36,35 @@ export interface CameraView {
 }
 
 export const BACKGROUND_COLOR = 0xf4f5f7;
+
+/**
+ * A scene camera's view for the picture-in-picture inset (issue 10): where it is, its three.js
+ * orientation [w, x, y, z] (looking along −z), its vertical field of view, and whether it takes
+ * the inset (the orbit view stays main) or the main view (the orbit view goes to the inset).
+ */
+export interface InsetView {
+  readonly position: Vec3;
+  readonly orientation: Quaternion;
+  readonly fovDegrees: number;
+  readonly placement: 'inset' | 'main';
+}
+
+/** The inset's width as a fraction of the view's, and its aspect (width / height). */
+export const INSET_WIDTH_FRACTION = 0.32;
+export const INSET_ASPECT = 4 / 3;
+/** The three.js layer of gizmos only the orbit view shows (camera frustums). */
+export const ORBIT_ONLY_LAYER = 1;
+
+/** Where the inset is, in drawing-buffer pixels from the bottom left (bottom-right corner). */
+export function insetRectangle(
+  width: number,
+  height: number,
+): { x: number; y: number; width: number; height: number } {
+  const margin = Math.round(Math.min(width, height) * 0.02);
+  const w = Math.max(1, Math.round(width * INSET_WIDTH_FRACTION));
+  const h = Math.max(1, Math.min(height - 2 * margin, Math.round(w / INSET_ASPECT)));
+  return { x: width - w - margin, y: margin, width: w, height: h };
+}
 
 /** The renderer string of a WebGL context (unmasked where the browser allows). */
 function rendererName(gl: WebGLRenderingContext | WebGL2RenderingContext): string {
@@ -97,6 +126,11 @@ export class Viewport {
   readonly #size = new Vector2();
   /** Whether the drawing buffer has been given the container's size yet (see the constructor). */
   #sized = false;
+  /** The camera of the picture-in-picture view (issue 10), placed from `#insetSource`. */
+  readonly insetCamera = new PerspectiveCamera(50, INSET_ASPECT, 0.01, 500);
+  #insetSource: (() => InsetView | null) | null = null;
+  /** The inset drawn by the last render, in drawing-buffer pixels (null: none); for tests. */
+  lastInset: { x: number; y: number; width: number; height: number } | null = null;
 
   constructor(container: HTMLElement, options: { antialias?: boolean } = {}) {
     this.#container = container;
@@ -110,6 +144,7 @@ export class Viewport {
     this.root.background = new Color(BACKGROUND_COLOR);
     this.camera = new PerspectiveCamera(45, 1, 0.01, 500);
     this.camera.position.set(4, 4, 6);
+    this.camera.layers.enable(ORBIT_ONLY_LAYER);
     // Soft sky/ground light plus one key light from above: shapes read without harsh shadows.
     const key = new DirectionalLight(0xffffff, 1.6);
     key.position.set(3, 10, 6);
@@ -163,9 +198,59 @@ export class Viewport {
     for (const layer of this.#layers) {
       if (isCameraAware(layer)) layer.beforeRender(this.camera, this.controls.target);
     }
-    this.renderer.render(this.root, this.camera);
+    this.#renderViews();
     this.frames += 1;
     for (const listener of this.#renderListeners) listener();
+  }
+
+  /** Where the inset's camera comes from (read at every render); null removes the inset. */
+  setInsetSource(source: (() => InsetView | null) | null): void {
+    this.#insetSource = source;
+    this.requestRender();
+  }
+
+  /** The main view, then the inset by scissor and viewport in the bottom-right corner. */
+  #renderViews(): void {
+    const inset = this.#insetSource?.() ?? null;
+    this.lastInset = null;
+    if (inset === null) {
+      this.renderer.render(this.root, this.camera);
+      return;
+    }
+    const camera = this.insetCamera;
+    toVector3(inset.position, camera.position);
+    toThreeQuaternion(inset.orientation, camera.quaternion);
+    camera.fov = inset.fovDegrees;
+    const size = this.renderer.getDrawingBufferSize(this.#size);
+    const rect = insetRectangle(size.x, size.y);
+    const [main, small] =
+      inset.placement === 'main' ? [camera, this.camera] : [this.camera, camera];
+    camera.aspect = inset.placement === 'main' ? size.x / size.y : rect.width / rect.height;
+    camera.updateProjectionMatrix();
+    this.renderer.render(this.root, main);
+    const ratio = this.renderer.getPixelRatio();
+    const smallAspect = small.aspect;
+    small.aspect = rect.width / rect.height;
+    small.updateProjectionMatrix();
+    this.renderer.setScissorTest(true);
+    this.renderer.setScissor(
+      rect.x / ratio,
+      rect.y / ratio,
+      rect.width / ratio,
+      rect.height / ratio,
+    );
+    this.renderer.setViewport(
+      rect.x / ratio,
+      rect.y / ratio,
+      rect.width / ratio,
+      rect.height / ratio,
+    );
+    this.renderer.render(this.root, small);
+    this.renderer.setScissorTest(false);
+    this.renderer.setViewport(0, 0, size.x / ratio, size.y / ratio);
+    small.aspect = smallAspect;
+    small.updateProjectionMatrix();
+    this.lastInset = rect;
   }
 
   onRender(listener: () => void): () => void {

@@ -16,6 +16,7 @@ import type {
   ViewSpec,
 } from './scene';
 import { SCENE_VERSION } from './scene';
+import { frameAndCameraSamples } from './frames/examples';
 
 export const DEFAULT_CATMULL_ROM: CurveSpec['catmullRom'] = {
   parametrization: 'centripetal',
@@ -99,6 +100,7 @@ export function createObject(
     speed: fields.speed ?? DEFAULT_SPEED,
     orientation: fields.orientation ?? DEFAULT_ORIENTATION,
     trail: fields.trail ?? false,
+    ...(fields.frame ? { frame: fields.frame } : {}),
   };
 }
 
@@ -113,6 +115,8 @@ export function createScene(fields: Partial<Omit<Scene, 'version'>> = {}): Scene
     timeline: fields.timeline ?? DEFAULT_TIMELINE,
     view: fields.view ?? DEFAULT_VIEW,
     fit: fields.fit ?? null,
+    ...(fields.cameras ? { cameras: fields.cameras } : {}),
+    ...(fields.frameLab ? { frameLab: fields.frameLab } : {}),
   };
 }
 
@@ -319,6 +323,7 @@ export const sampleScenes: readonly SampleScene[] = [
     description: 'Two keys 170° apart, with ghosts for each interpolation.',
     scene: slerpScene(),
   },
+  ...frameAndCameraSamples(),
   {
     id: 'square-star-resampled',
     title: 'Square to star: resampled',

@@ -3,7 +3,6 @@
  * is shown at a time: showing a camera's view turns the others' off.
  */
 import { deepEqual } from '../compact';
-import { nextId } from '../default-scene';
 import { SCENE_LIMITS } from '../limits';
 import type { CameraSpec, Scene } from '../scene';
 
@@ -11,12 +10,18 @@ import type { CameraSpec, Scene } from '../scene';
  * A camera on `curveId` at constant speed looking at the origin, world up, 50° field of view,
  * its view in the inset. The id is the next free `camera-n`.
  */
+/** The first `camera-n` (n = 1, 2, …) not taken (default-scene.ts nextId, kept here without its import). */
+function nextCameraId(taken: Iterable<string>): string {
+  const used = new Set(taken);
+  for (let n = 1; ; n++) if (!used.has(`camera-${n}`)) return `camera-${n}`;
+}
+
 export function createCamera(
   curveId: string,
   fields: Partial<Omit<CameraSpec, 'curveId'>> = {},
   takenIds: Iterable<string> = [],
 ): CameraSpec {
-  const id = fields.id ?? nextId('camera', takenIds);
+  const id = fields.id ?? nextCameraId(takenIds);
   return {
     id,
     name: fields.name ?? `Camera ${id.replace(/^camera-/, '')}`,
