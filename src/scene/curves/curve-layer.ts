@@ -45,7 +45,13 @@ import type { CameraAwareLayer } from '../viewport';
 import { screenUnit } from '../screen-scale';
 
 export const CURVE_COLOR = 0x1f2a44;
-export const POLYGON_COLOR = 0x8a94a6;
+/**
+ * The control polygon, drawn opaque: 0x8a94a6 at 80 % over the background, the colour it had as
+ * a translucent line. Opaque and vertex-coloured like the grid and the axes, the polygon and the
+ * tangent lines use the grid's shader program: one program fewer to compile before the first
+ * frame (issue 9 §3).
+ */
+export const POLYGON_COLOR = 0x9fa7b6;
 export const HANDLE_COLOR = 0x3a4a6b;
 export const SELECTED_HANDLE_COLOR = 0xe0245e;
 export const TANGENT_COLOR = 0x0f8a66;
@@ -152,15 +158,12 @@ export function createCurveLayer(): CurveLayer {
   object.name = 'curves';
   const visuals = new Map<string, CurveVisual>();
   const lineMaterial = new LineMaterial({ color: CURVE_COLOR, linewidth: CURVE_WIDTH_PIXELS });
-  const polygonMaterial = new LineBasicMaterial({
-    color: POLYGON_COLOR,
-    transparent: true,
-    opacity: 0.8,
-  });
+  // Colours per vertex (white material), as GridHelper and AxesHelper draw: one program for all.
+  const polygonMaterial = new LineBasicMaterial({ vertexColors: true, toneMapped: false });
   const handleGeometry = new SphereGeometry(1, 16, 12);
   const tangentHandleGeometry = new OctahedronGeometry(1);
   const handleMaterial = new MeshLambertMaterial({ color: 0xffffff });
-  const tangentLineMaterial = new LineBasicMaterial({ color: TANGENT_COLOR });
+  const tangentLineMaterial = polygonMaterial;
   const instances = (geometry: BufferGeometry, name: string, capacity: number): InstancedMesh => {
     const mesh = new InstancedMesh(geometry, handleMaterial, capacity);
     mesh.instanceMatrix.setUsage(DynamicDrawUsage);
@@ -249,14 +252,23 @@ export function createCurveLayer(): CurveLayer {
     for (const curve of next.curves) {
       tangentHandlesOf(curve).forEach((tip, i) => segments.push(...curve.points[i]!, ...tip));
     }
-    setGeometry(tangentLines, new Float32Array(segments));
+    setGeometry(tangentLines, new Float32Array(segments), TANGENT_COLOR);
     tangentLines.visible = segments.length > 0;
   };
 
-  const setGeometry = (line: Line, positions: Float32Array): void => {
+  /** Positions, and `hex` as every vertex's colour. */
+  const setGeometry = (line: Line, positions: Float32Array, hex: number): void => {
     line.geometry.dispose();
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+    color.setHex(hex);
+    const colors = new Float32Array(positions.length);
+    for (let i = 0; i < colors.length; i += 3) {
+      colors[i] = color.r;
+      colors[i + 1] = color.g;
+      colors[i + 2] = color.b;
+    }
+    geometry.setAttribute('color', new Float32BufferAttribute(colors, 3));
     line.geometry = geometry;
   };
 
@@ -298,7 +310,7 @@ export function createCurveLayer(): CurveLayer {
         : new Line(new BufferGeometry(), polygonMaterial);
       visual.polygon.name = `control polygon ${spec.id}`;
       object.add(visual.polygon);
-      setGeometry(visual.polygon, positionsOfPolygon(spec));
+      setGeometry(visual.polygon, positionsOfPolygon(spec), POLYGON_COLOR);
     }
     for (const [id, visual] of visuals) {
       if (alive.has(id)) continue;
@@ -348,7 +360,6 @@ export function createCurveLayer(): CurveLayer {
       lineMaterial.dispose();
       polygonMaterial.dispose();
       tangentLines.geometry.dispose();
-      tangentLineMaterial.dispose();
       handleGeometry.dispose();
       tangentHandleGeometry.dispose();
       handleMaterial.dispose();

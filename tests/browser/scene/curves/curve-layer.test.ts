@@ -106,6 +106,26 @@ describe('curve layer', () => {
     expect(named(layer, `curve ${spec.id}`)).toBeUndefined();
   });
 
+  it('draws its first frame with three shader programs: the polygon and tangent lines share the grid’s', () => {
+    const scene = defaultScene();
+    const hermite = createCurveSpec({ points: scene.curves[0]!.points, type: 'hermite' });
+    const { viewport: view, layer } = draw({ ...scene, curves: [...scene.curves, hermite] });
+    // Lines with vertex colours (grid, axes, polygons, tangent lines), the wide curve line
+    // (LineMaterial), the instanced handles (MeshLambertMaterial).
+    expect(view.renderer.info.programs).toHaveLength(3);
+    const programOf = (object: unknown) =>
+      (
+        view.renderer.properties.get((object as Line).material as object) as {
+          currentProgram?: unknown;
+        }
+      ).currentProgram;
+    const gridProgram = programOf(view.grid);
+    expect(gridProgram).toBeDefined();
+    expect(programOf(view.axes)).toBe(gridProgram);
+    expect(programOf(named(layer, `control polygon ${hermite.id}`))).toBe(gridProgram);
+    expect(programOf(named(layer, 'tangent lines'))).toBe(gridProgram);
+  });
+
   describe('one Bézier of high degree (one segment, 48·⌈√degree⌉ samples)', () => {
     /** Control points of the three test shapes, n of them, extent about 4. */
     const shapes = (n: number): Record<string, Vec3[]> => {
