@@ -40,7 +40,9 @@ import { easeSineCruise } from '../../core/speed/ease-sine-cruise';
 import { createDistanceTime } from '../../core/speed/speed-function';
 import { toRadians, degrees } from '../../core/units';
 import type {
+  CameraSpec,
   CurveSpec,
+  FrameModeKind,
   MovingObject,
   OrientationKey,
   OrientationMethod,
@@ -49,12 +51,12 @@ import type {
   SpeedKey,
   SpeedSpec,
 } from '../scene';
+import { DEFAULT_FRAME_SPEC } from '../frames/edits';
 import { createSceneValidator } from '../schema';
 import {
   analyzeScript,
   format,
   STEP_BUDGET,
-  type ActorBinding,
   type EaseSpec,
   type Effect,
   type ScriptAnalysis,
@@ -79,8 +81,10 @@ export const JUMP_WIDTH = 1e-9;
 export const TURN_STEP = 5;
 
 export interface CompiledStatement extends ScriptStatement {
-  /** The scene object it writes (null for unsupported actors and failed statements). */
+  /** The scene object it writes (null for camera and shape actors and failed statements). */
   readonly objectId: string | null;
+  /** The scene camera it writes (null for other actors). */
+  readonly cameraId: string | null;
   /** How it was compiled, when worth saying (sampled to keys, with the deviation). */
   readonly note: string | null;
 }
@@ -121,10 +125,11 @@ export function compileScript(source: string, scene: Scene): CompileResult {
   const diagnostics: ScriptDiagnostic[] = [...analysis.diagnostics];
   const notes = new Map<number, string>();
   const objectOf = new Map<string, MovingObject>();
+  const cameraOf = new Map<string, CameraSpec>();
   const fail = (): CompileResult => ({
     ok: false,
     diagnostics: [...diagnostics].sort((a, b) => a.from - b.from),
-    statements: withObjects(analysis.statements, analysis.actors, objectOf, notes),
+    statements: withObjects(analysis.statements, objectOf, cameraOf, notes),
     analysis,
   });
   if (!analysis.ok) return fail();
@@ -144,22 +149,30 @@ export function compileScript(source: string, scene: Scene): CompileResult {
     );
   }
 
-  const bound = new Set<MovingObject>();
+  const bound = new Set<MovingObject | CameraSpec>();
+  const cameras = scene.cameras ?? [];
   for (const actor of analysis.actors) {
-    if (actor.kind === 'camera') {
-      unsupported(
-        actor.from,
-        actor.to,
-        `camera actors are not supported yet (the scene has no cameras to bind): ${actor.name}'s statements are skipped`,
-      );
-      continue;
-    }
     if (actor.kind === 'shape') {
       unsupported(
         actor.from,
         actor.to,
-        `shape actors are not supported yet (the scene has no key shapes): ${actor.name}'s statements are skipped`,
+        `shape actors are not supported yet (the scene's key shapes are one unnamed sequence, with no shape to bind by name): ${actor.name}'s statements are skipped`,
       );
+      continue;
+    }
+    if (actor.kind === 'camera') {
+      const camera =
+        cameras.find((c) => c.name === actor.target) ?? cameras.find((c) => c.id === actor.target);
+      if (!camera) {
+        error(actor.from, actor.to, `no camera named or with id "${actor.target}" in the scene`);
+        continue;
+      }
+      if (bound.has(camera)) {
+        error(actor.from, actor.to, `camera "${actor.target}" already has an actor`);
+        continue;
+      }
+      bound.add(camera);
+      cameraOf.set(actor.name, camera);
       continue;
     }
     const object =
@@ -181,12 +194,12 @@ export function compileScript(source: string, scene: Scene): CompileResult {
   const runsOf = new Map<string, Run[]>();
   for (const statement of analysis.statements) {
     const actor = statement.actor === null ? undefined : actorNamed.get(statement.actor);
-    if (!actor || actor.kind !== 'object') continue;
-    if (statement.kind === 'look-at') {
+    if (!actor || actor.kind === 'shape') continue;
+    if (actor.kind === 'object' && statement.kind === 'look-at') {
       unsupported(
         statement.from,
         statement.to,
-        'look at is not supported yet (needs a centre of interest in the scene model)',
+        'look at is not supported for objects yet (the scene model gives a centre of interest to cameras only: bind a camera actor)',
       );
       continue;
     }
@@ -194,15 +207,7 @@ export function compileScript(source: string, scene: Scene): CompileResult {
       unsupported(
         statement.from,
         statement.to,
-        'morph is not supported yet (needs key shapes in the scene model)',
-      );
-      continue;
-    }
-    if (statement.kind === 'orient') {
-      unsupported(
-        statement.from,
-        statement.to,
-        'orient by is not supported yet (needs a frame mode in the scene model)',
+        "morph is not supported yet (the scene's key shapes have no names to morph between)",
       );
       continue;
     }
@@ -224,6 +229,18 @@ export function compileScript(source: string, scene: Scene): CompileResult {
       error(e.from, e.to, e.message);
     }
   }
+  const replacedCameras = new Map<string, CameraSpec>();
+  for (const [name, camera] of cameraOf) {
+    try {
+      replacedCameras.set(
+        camera.id,
+        compileCamera(camera, runsOf.get(name) ?? [], scene, frames, budget, notes, objectOf),
+      );
+    } catch (e) {
+      if (!(e instanceof ScriptError)) throw e;
+      error(e.from, e.to, e.message);
+    }
+  }
   if (diagnostics.some((d) => d.severity === 'error')) return fail();
 
   const compiled: Scene = {
@@ -235,6 +252,9 @@ export function compileScript(source: string, scene: Scene): CompileResult {
       frame: Math.min(scene.timeline.frame, frames),
     },
     objects: scene.objects.map((o) => replaced.get(o.id) ?? o),
+    ...(replacedCameras.size > 0
+      ? { cameras: cameras.map((c) => replacedCameras.get(c.id) ?? c) }
+      : {}),
   };
   const valid = validateCompiled(compiled);
   if (!valid.ok) {
@@ -244,7 +264,7 @@ export function compileScript(source: string, scene: Scene): CompileResult {
   return {
     ok: true,
     scene: compiled,
-    statements: withObjects(analysis.statements, analysis.actors, objectOf, notes),
+    statements: withObjects(analysis.statements, objectOf, cameraOf, notes),
     diagnostics: diagnostics.sort((a, b) => a.from - b.from),
     analysis,
   };
@@ -252,11 +272,10 @@ export function compileScript(source: string, scene: Scene): CompileResult {
 
 function withObjects(
   statements: readonly ScriptStatement[],
-  actors: readonly ActorBinding[],
   objectOf: ReadonlyMap<string, MovingObject>,
+  cameraOf: ReadonlyMap<string, CameraSpec>,
   notes: ReadonlyMap<number, string>,
 ): CompiledStatement[] {
-  void actors;
   return statements.map((s) => ({
     index: s.index,
     kind: s.kind,
@@ -269,6 +288,7 @@ function withObjects(
     start: s.start,
     end: s.end,
     objectId: s.actor === null ? null : (objectOf.get(s.actor)?.id ?? null),
+    cameraId: s.actor === null ? null : (cameraOf.get(s.actor)?.id ?? null),
     note: notes.get(s.index) ?? null,
   }));
 }
@@ -290,20 +310,28 @@ type FollowRun = Run & {
   readonly run: StatementRun & { readonly effect: Extract<Effect, { kind: 'follow' }> };
 };
 
-function compileActor(
-  object: MovingObject,
+interface CompiledFollow {
+  readonly curveId: string;
+  readonly spec: SpeedSpec;
+  /** The distance–time function of `spec` (for `s` in animated turns). */
+  readonly speed: DistanceTime;
+}
+
+/** The follow (and its accelerate … decelerate) of one actor's runs, or null without a follow. */
+function compileFollow(
+  who: 'an object' | 'a camera',
   runs: readonly Run[],
   scene: Scene,
   frames: number,
   budget: Budget,
   notes: Map<number, string>,
-): MovingObject {
+): CompiledFollow | null {
   const at = (r: Run) => r.statement;
   const follows = runs.filter((r): r is FollowRun => r.run.effect.kind === 'follow');
   if (follows.length > 1) {
     const second = at(follows[1]!);
     throw new ScriptError(
-      `an object follows one curve over one span in this scene model; the first follow is on line ${at(follows[0]!).line}`,
+      `${who} follows one curve over one span in this scene model; the first follow is on line ${at(follows[0]!).line}`,
       second.from,
       second.to,
     );
@@ -316,66 +344,92 @@ function compileActor(
       at(phases[1]!).to,
     );
   }
+  if (follows.length === 0) {
+    if (phases.length === 1) {
+      throw new ScriptError(
+        'accelerate … decelerate needs a follow on the same actor',
+        at(phases[0]!).from,
+        at(phases[0]!).to,
+      );
+    }
+    return null;
+  }
+  const follow = follows[0]!;
+  const curve = resolveCurve(scene, follow.run.effect.curve);
+  if (!curve) {
+    throw new ScriptError(
+      `no curve ${JSON.stringify(follow.run.effect.curve)} in the scene`,
+      at(follow).from,
+      at(follow).to,
+    );
+  }
+  const { start, end } = follow.run;
+  if (end > frames) {
+    throw new ScriptError(
+      `ends at frame ${format(end)}, after the timeline's ${frames} frames`,
+      at(follow).from,
+      at(follow).to,
+    );
+  }
+  const phase = phases[0];
+  const ease = easeOf(follow, phase ?? null, budget);
+  const whole = start === 0 && end === frames;
+  if (whole && ease.exact) {
+    return { curveId: curve.id, spec: ease.exact, speed: createDistanceTime(ease.exact) };
+  }
+  const keys = sampledKeys(ease.function, ease.breakpoints, ease.polynomial, start, end, frames);
+  const spec: SpeedSpec = { kind: 'keys', keys, monotone: false };
+  const speed = createDistanceTime(spec);
+  let deviation = 0;
+  for (let i = 0; i <= 256; i++) {
+    const local = i / 256;
+    const t = (start + local * (end - start)) / frames;
+    deviation = Math.max(deviation, Math.abs(speed.position(t) - ease.function.position(local)));
+  }
+  notes.set(
+    at(follow).index,
+    `sampled as ${keys.length} speed keys (the model's speed functions span the whole timeline); largest deviation ${deviation.toExponential(1)} of the path`,
+  );
+  return { curveId: curve.id, spec, speed };
+}
+
+/** The script's frame names (identifiers) for the scene's frame modes. */
+const FRAME_MODES: Readonly<Record<string, FrameModeKind>> = {
+  frenet: 'frenet',
+  rotation_method: 'rotation-method',
+  rotation_minimizing: 'rotation-minimizing',
+  rmf: 'rotation-minimizing',
+  up_vector: 'up-vector',
+  banked: 'banked',
+  anticipating: 'anticipating',
+};
+
+/** Statements that set something for the whole timeline take an instant, not a span. */
+function instantOnly(run: Run, what: string): void {
+  if (run.run.end > run.run.start) {
+    throw new ScriptError(
+      `${what} holds for the whole timeline in this scene model: it takes no span (from … to, for, by)`,
+      run.statement.from,
+      run.statement.to,
+    );
+  }
+}
+
+function compileActor(
+  object: MovingObject,
+  runs: readonly Run[],
+  scene: Scene,
+  frames: number,
+  budget: Budget,
+  notes: Map<number, string>,
+): MovingObject {
+  const at = (r: Run) => r.statement;
   let result: MovingObject = object;
   let speed: DistanceTime | null = null;
-  if (follows.length === 1) {
-    const follow = follows[0]!;
-    const curve = resolveCurve(scene, follow.run.effect.curve);
-    if (!curve) {
-      throw new ScriptError(
-        `no curve ${JSON.stringify(follow.run.effect.curve)} in the scene`,
-        at(follow).from,
-        at(follow).to,
-      );
-    }
-    const { start, end } = follow.run;
-    if (end > frames) {
-      throw new ScriptError(
-        `ends at frame ${format(end)}, after the timeline's ${frames} frames`,
-        at(follow).from,
-        at(follow).to,
-      );
-    }
-    const phase = phases[0];
-    const ease = easeOf(follow, phase ?? null, budget);
-    const whole = start === 0 && end === frames;
-    let spec: SpeedSpec;
-    if (whole && ease.exact) {
-      spec = ease.exact;
-    } else {
-      const keys = sampledKeys(
-        ease.function,
-        ease.breakpoints,
-        ease.polynomial,
-        start,
-        end,
-        frames,
-      );
-      spec = { kind: 'keys', keys, monotone: false };
-      const built = createDistanceTime(spec);
-      speed = built;
-      let deviation = 0;
-      for (let i = 0; i <= 256; i++) {
-        const local = i / 256;
-        const t = (start + local * (end - start)) / frames;
-        deviation = Math.max(
-          deviation,
-          Math.abs(built.position(t) - ease.function.position(local)),
-        );
-      }
-      notes.set(
-        at(follow).index,
-        `sampled as ${keys.length} speed keys (the model's speed functions span the whole timeline); largest deviation ${deviation.toExponential(1)} of the path`,
-      );
-    }
-    speed ??= createDistanceTime(spec);
-    result = { ...result, curveId: curve.id, speed: spec };
-  } else if (phases.length === 1) {
-    throw new ScriptError(
-      'accelerate … decelerate needs a follow on the same actor',
-      at(phases[0]!).from,
-      at(phases[0]!).to,
-    );
+  const follow = compileFollow('an object', runs, scene, frames, budget, notes);
+  if (follow) {
+    speed = follow.speed;
+    result = { ...result, curveId: follow.curveId, speed: follow.spec };
   }
 
   // Orientation.
@@ -392,7 +446,43 @@ function compileActor(
       at(along).to,
     );
   }
-  if (along) result = { ...result, orientation: { ...result.orientation, mode: 'tangent' } };
+  const orients = runs.filter((r) => r.run.effect.kind === 'orient');
+  if (orients.length > 0 && turns.length > 0) {
+    throw new ScriptError(
+      `orient by and orientation keys (line ${at(turns[0]!).line}) cannot both hold: the scene model has one orientation mode per object`,
+      at(orients[0]!).from,
+      at(orients[0]!).to,
+    );
+  }
+  let frameMode: FrameModeKind | null = null;
+  for (const orient of orients) {
+    instantOnly(orient, 'orient by');
+    const name = (orient.run.effect as Extract<Effect, { kind: 'orient' }>).frame;
+    const mode = Object.prototype.hasOwnProperty.call(FRAME_MODES, name)
+      ? FRAME_MODES[name]!
+      : null;
+    if (mode === null) {
+      throw new ScriptError(
+        `unknown frame '${name}' (known: ${Object.keys(FRAME_MODES).join(', ')})`,
+        at(orient).from,
+        at(orient).to,
+      );
+    }
+    if (frameMode !== null && mode !== frameMode) {
+      throw new ScriptError(
+        `one frame mode per object in this scene model: ${frameMode} on line ${at(orients[0]!).line}, ${mode} here`,
+        at(orient).from,
+        at(orient).to,
+      );
+    }
+    frameMode = mode;
+  }
+  if (along || frameMode !== null) {
+    result = { ...result, orientation: { ...result.orientation, mode: 'tangent' } };
+  }
+  if (frameMode !== null) {
+    result = { ...result, frame: { ...(result.frame ?? DEFAULT_FRAME_SPEC), mode: frameMode } };
+  }
   if (turns.length > 0) {
     let method: OrientationMethod | null = null;
     let methodLine = 0;
@@ -471,6 +561,67 @@ function compileActor(
   const lastTrail = trails[trails.length - 1];
   if (lastTrail)
     result = { ...result, trail: (lastTrail.run.effect as Extract<Effect, { kind: 'trail' }>).on };
+  return result;
+}
+
+/**
+ * A camera actor: `follow` sets the camera's curve and speed (as for an object), `look at Actor`
+ * its centre of interest (the object of that actor); `wait` only moves the sequence on. A camera
+ * has no orientation keys, frame mode or trail: those statements are errors on a camera.
+ */
+function compileCamera(
+  camera: CameraSpec,
+  runs: readonly Run[],
+  scene: Scene,
+  frames: number,
+  budget: Budget,
+  notes: Map<number, string>,
+  objectOf: ReadonlyMap<string, MovingObject>,
+): CameraSpec {
+  for (const r of runs) {
+    const kind = r.run.effect.kind;
+    if (kind === 'follow' || kind === 'phases' || kind === 'look-at' || kind === 'wait') continue;
+    const what =
+      kind === 'look-along-path'
+        ? 'look along path (a camera looks at its centre of interest: look at Actor)'
+        : kind === 'trail'
+          ? 'trail'
+          : kind === 'orient'
+            ? 'a frame mode'
+            : 'orientation keys (it looks at its centre of interest: look at Actor)';
+    throw new ScriptError(
+      `a camera takes follow, accelerate … decelerate, look at and wait; it has no ${what}`,
+      r.statement.from,
+      r.statement.to,
+    );
+  }
+  let result = camera;
+  const follow = compileFollow('a camera', runs, scene, frames, budget, notes);
+  if (follow) result = { ...result, curveId: follow.curveId, speed: follow.spec };
+  const looks = runs.filter((r) => r.run.effect.kind === 'look-at');
+  let target: string | null = null;
+  for (const look of looks) {
+    instantOnly(look, 'look at');
+    const name = (look.run.effect as Extract<Effect, { kind: 'look-at' }>).target;
+    const object = objectOf.get(name);
+    if (!object) {
+      throw new ScriptError(
+        `a camera looks at an object actor; ${name} is not one`,
+        look.statement.from,
+        look.statement.to,
+      );
+    }
+    if (target !== null && object.id !== target) {
+      throw new ScriptError(
+        `one centre of interest per camera in this scene model: the first look at is on line ${looks[0]!.statement.line}`,
+        look.statement.from,
+        look.statement.to,
+      );
+    }
+    target = object.id;
+  }
+  if (target !== null)
+    result = { ...result, centerOfInterest: { kind: 'object', objectId: target } };
   return result;
 }
 

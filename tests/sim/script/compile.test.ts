@@ -3,7 +3,10 @@ import { fromEuler } from '../../../src/core/rotation/euler';
 import { easeSine } from '../../../src/core/speed/ease-sine';
 import { createDistanceTime } from '../../../src/core/speed/speed-function';
 import { toRadians, degrees } from '../../../src/core/units';
+import { createCamera } from '../../../src/sim/camera/edits';
 import { evaluateScene } from '../../../src/sim/evaluate';
+import { DEFAULT_FRAME_SPEC } from '../../../src/sim/frames/edits';
+import type { Scene } from '../../../src/sim/scene';
 import { validateScene } from '../../../src/sim/schema';
 import { analyzeScript, compileScript, type CompileResult } from '../../../src/sim/script';
 import { twoObjectScene } from './fixtures';
@@ -201,25 +204,129 @@ describe('compileScript: orientation, trail and the scene', () => {
   });
 });
 
-describe('compileScript: what the model cannot say yet', () => {
-  it('reports look at, morph, orient by, cameras and shapes as unsupported and compiles the rest', () => {
+describe('compileScript: frame modes and cameras', () => {
+  const withCamera = (): Scene => {
+    const scene = twoObjectScene();
+    return { ...scene, cameras: [createCamera('curve-1', { id: 'camera-1', name: 'Main' })] };
+  };
+  const errorOf = (source: string, scene: Scene = twoObjectScene()) => {
+    const result = compileScript(source, scene);
+    expect(result.ok).toBe(false);
+    return result.diagnostics.find((d) => d.severity === 'error')!.message;
+  };
+
+  it('orient by sets the object’s frame mode (tangent orientation, the default frame options)', () => {
+    const result = compileScript(
+      'actor Ball is object "Ball"\nBall { follow curve 1 from 0 to 120\n orient by rotation_minimizing }',
+      twoObjectScene(),
+    );
+    expect(ball(result).orientation.mode).toBe('tangent');
+    expect(ball(result).frame).toEqual({ ...DEFAULT_FRAME_SPEC, mode: 'rotation-minimizing' });
+    expect(validateScene(ok(result).scene).ok).toBe(true);
+    // The evaluation goes through the frame mode (it reports the core's status and tilt).
+    const evaluated = evaluateScene(ok(result).scene, 30).objects.find((o) => o.id === 'object-1')!;
+    expect(evaluated.framing?.tiltDegrees).toBe(0);
+    expect(evaluated.orientation.every(Number.isFinite)).toBe(true);
+  });
+
+  it('orient by keeps the frame options an object already has and changes only the mode', () => {
+    const scene = twoObjectScene();
+    const tilted = {
+      ...scene,
+      objects: scene.objects.map((o) =>
+        o.id === 'object-1'
+          ? { ...o, frame: { ...DEFAULT_FRAME_SPEC, tilt: [{ frame: 0, degrees: 15 }] } }
+          : o,
+      ),
+    };
+    const result = compileScript('actor Ball is object "Ball"\nBall: orient by frenet', tilted);
+    expect(ball(result).frame).toEqual({
+      ...DEFAULT_FRAME_SPEC,
+      tilt: [{ frame: 0, degrees: 15 }],
+      mode: 'frenet',
+    });
+  });
+
+  it('orient by refuses an unknown frame, a span, a second mode and orientation keys', () => {
+    const prelude = 'actor Ball is object "Ball"\n';
+    expect(errorOf(prelude + 'Ball: orient by sideways')).toMatch(/2:1: unknown frame 'sideways'/);
+    expect(errorOf(prelude + 'Ball: orient by frenet for 10')).toMatch(/it takes no span/);
+    expect(errorOf(prelude + 'Ball { orient by frenet\n orient by banked }')).toMatch(
+      /3:2: one frame mode per object/,
+    );
+    expect(errorOf(prelude + 'Ball { turn to (0, 90, 0) by 10\n orient by frenet }')).toMatch(
+      /one orientation mode per object/,
+    );
+  });
+
+  it('a camera actor follows a curve and looks at an object actor (its centre of interest)', () => {
     const result = ok(
       compileScript(
         `actor Ball is object "Ball"
          actor Cam is camera "Main"
+         Cam { follow curve 2 from 0 to 120 ease sine
+               look at Ball }`,
+        withCamera(),
+      ),
+    );
+    const camera = result.scene.cameras![0]!;
+    expect(camera.curveId).toBe('curve-2');
+    expect(camera.speed).toEqual({ kind: 'sine' });
+    expect(camera.centerOfInterest).toEqual({ kind: 'object', objectId: 'object-1' });
+    expect(camera.fovDegrees).toBe(50);
+    expect(result.statements.map((s) => s.cameraId)).toEqual(['camera-1', 'camera-1']);
+    expect(result.statements.map((s) => s.objectId)).toEqual([null, null]);
+    expect(validateScene(result.scene).ok).toBe(true);
+  });
+
+  it('a camera on a sub-span gets sampled speed keys, as an object does', () => {
+    const result = ok(
+      compileScript(
+        'actor Cam is camera "camera-1"\nCam { follow curve 1 from 10 to 70\n accelerate until 20, cruise, decelerate from 50 }',
+        withCamera(),
+      ),
+    );
+    const speed = result.scene.cameras![0]!.speed;
+    expect(speed.kind).toBe('keys');
+    const f = createDistanceTime(speed);
+    expect(f.position(10 / 120)).toBeCloseTo(0, 12);
+    expect(f.position(70 / 120)).toBeCloseTo(1, 12);
+    // The parabolic ease on 10 … 70 with t₁ = 1/6, t₂ = 2/3: v₀ = 2/(1 + t₂ − t₁) = 4/3, and in
+    // the cruise s = v₀(λ − t₁/2), 5/9 at λ = 1/2 (frame 40).
+    expect(f.position(40 / 120)).toBeCloseTo(5 / 9, 12);
+  });
+
+  it('a camera refuses turns, trails, frame modes and looking at a non-object; an unknown camera is an error', () => {
+    const prelude = 'actor Ball is object "Ball"\nactor Cam is camera "Main"\n';
+    expect(errorOf(prelude + 'Cam: turn to (0, 10, 0) for 5', withCamera())).toMatch(
+      /3:1: a camera takes follow.*no orientation keys/,
+    );
+    expect(errorOf(prelude + 'Cam: trail on', withCamera())).toMatch(/it has no trail/);
+    expect(errorOf(prelude + 'Cam: orient by frenet', withCamera())).toMatch(/a frame mode/);
+    expect(errorOf(prelude + 'Cam: look at Cam', withCamera())).toMatch(/Cam is not one/);
+    expect(errorOf(prelude + 'Cam: look at Ball for 4', withCamera())).toMatch(/takes no span/);
+    expect(errorOf('actor Cam is camera "Nobody"', withCamera())).toMatch(
+      /1:1: no camera named or with id "Nobody"/,
+    );
+  });
+
+  it('reports morph, shape actors and look at on an object as unsupported and compiles the rest', () => {
+    const result = ok(
+      compileScript(
+        `actor Ball is object "Ball"
          actor Star is shape "Star"
          Ball { follow curve 1 from 0 to 120
                 look at Ball
-                orient by frenet }
-         Star: morph Star to Circle from 0 to 30
-         Cam: turn to (0, 10, 0) for 5`,
+                morph Star to Circle for 10 }
+         Star: morph Star to Circle from 0 to 30`,
         twoObjectScene(),
       ),
     );
     const unsupported = result.diagnostics.filter((d) => d.severity === 'unsupported');
-    expect(unsupported.map((d) => d.line)).toEqual([2, 3, 5, 6]);
-    expect(unsupported[0]!.message).toMatch(/camera actors are not supported yet/);
-    expect(unsupported[2]!.message).toMatch(/look at is not supported yet/);
+    expect(unsupported.map((d) => d.line)).toEqual([2, 4, 5]);
+    expect(unsupported[0]!.message).toMatch(/shape actors are not supported yet/);
+    expect(unsupported[1]!.message).toMatch(/look at is not supported for objects yet/);
+    expect(unsupported[2]!.message).toMatch(/morph is not supported yet/);
     expect(ball(result).curveId).toBe('curve-1');
   });
 });

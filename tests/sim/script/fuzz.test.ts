@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { compileScript, type CompileResult } from '../../../src/sim/script';
+import { createCamera } from '../../../src/sim/camera/edits';
 import type { Scene } from '../../../src/sim/scene';
 import { twoObjectScene } from './fixtures';
 
@@ -171,7 +172,11 @@ function mutate(source: string, next: () => number): string {
 }
 
 describe('motion-script fuzz', () => {
-  const scene = twoObjectScene();
+  // With a camera named "Main", so camera actors are compiled too.
+  const scene: Scene = {
+    ...twoObjectScene(),
+    cameras: [createCamera('curve-1', { id: 'camera-1', name: 'Main' })],
+  };
 
   it(
     'compiles 5,000 random token scripts without an uncaught exception',
