@@ -27,8 +27,13 @@
  * - `look along path` is the model's tangent mode; with orientation keys on the same object it is
  *   an error (one mode per object).
  * - `trail on|off` sets the object's trail.
- * - Not supported yet by the scene model, reported as 'unsupported' and skipped: `look at`,
- *   `morph`, `orient by`, camera actors and shape actors.
+ * - `orient by F` sets the object's frame mode (sim/frames; tangent orientation, its other frame
+ *   options kept), for the whole timeline.
+ * - Camera actors bind to `scene.cameras` (by name, then id): `follow` sets the camera's curve and
+ *   speed as for an object, `look at Actor` its centre of interest (that actor's object).
+ * - Not supported yet by the scene model, reported as 'unsupported' and skipped: `morph` and shape
+ *   actors (the key shapes have no names), `look at` on an object (only cameras have a centre of
+ *   interest).
  */
 import { fromEuler } from '../../core/rotation/euler';
 import { constantSpeed } from '../../core/speed/constant-speed';
