@@ -8,7 +8,7 @@
  * - 60 inbetweens of a Reeves network with 8 moving points (each with a curved path and its own
  *   ease; the network built once, its build timed separately): target ≤ 10 ms;
  * - compile a 200-line script (8 actors in parallel, follows with eases and phases, turns, an
- *   animated turn, relative timing):
+ *   animated turn, relative timing), after COMPILE_WARMUPS untimed compiles, wall clock and CPU:
  *   target ≤ 20 ms (parse, timing, speed keys, orientation keys, validation of the scene).
  *
  * Writes bench/results/inbetween.json.
@@ -63,6 +63,34 @@ function timeRuns(run: () => void, runs: number): number[] {
     out.push(performance.now() - start);
   }
   return out;
+}
+
+/**
+ * Compiles warmed up before timing: the compiler runs a few hundred small functions (parser,
+ * analysis, schema), and its first ~20 calls run before V8 has optimized them (2 warm-ups gave
+ * 17-23 ms CPU a compile, 30 gave 5-7 ms). The target is the cost of a compile as the editor
+ * pays it while the user types, so the timed runs come after COMPILE_WARMUPS.
+ */
+const COMPILE_WARMUPS = 20;
+
+/** Wall-clock and CPU (process.cpuUsage) milliseconds per run; see bench/smoothing.ts for why both. */
+function timeWarmRuns(
+  run: () => void,
+  warmups: number,
+  runs: number,
+): { wall: number[]; cpu: number[] } {
+  for (let k = 0; k < warmups; k++) run();
+  const wall: number[] = [];
+  const cpu: number[] = [];
+  for (let k = 0; k < runs; k++) {
+    const start = performance.now();
+    const startCpu = process.cpuUsage();
+    run();
+    const used = process.cpuUsage(startCpu);
+    wall.push(performance.now() - start);
+    cpu.push((used.user + used.system) / 1000);
+  }
+  return { wall, cpu };
 }
 
 function resampleAndAlign(): void {
@@ -164,9 +192,13 @@ export const inbetweenSuite: BenchmarkSuite = {
     const { source, scene } = twoHundredLineScript();
     const check = compileScript(source, scene);
     if (!check.ok) throw new Error(check.diagnostics.map((d) => d.message).join('\n'));
-    const compile = timeRuns(() => {
-      sink.value += compileScript(source, scene).ok ? 1 : 0;
-    }, runs);
+    const compile = timeWarmRuns(
+      () => {
+        sink.value += compileScript(source, scene).ok ? 1 : 0;
+      },
+      COMPILE_WARMUPS,
+      runs,
+    );
 
     const rows = [
       {
@@ -182,8 +214,13 @@ export const inbetweenSuite: BenchmarkSuite = {
       { case: '  (building that network, once)', medianMs: median(build), targetMs: null },
       {
         case: `compile a ${source.split('\n').length}-line script`,
-        medianMs: median(compile),
+        medianMs: median(compile.wall),
         targetMs: 20,
+      },
+      {
+        case: '  (the same compile, CPU time of the process)',
+        medianMs: median(compile.cpu),
+        targetMs: null,
       },
     ];
     for (const row of rows) {
