@@ -38,6 +38,7 @@ import {
 import { setTimeline, setView } from '../sim/edits';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { mountToolbar } from '../ui/toolbar';
+import { attachCaptureSurface } from './capture-surface';
 import { attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
@@ -165,6 +166,10 @@ export async function startApp(
   const cameraLayer = createCameraLayer();
   layers.push(frameLabLayer, cameraLayer);
   for (const layer of layers) viewport.addLayer(layer);
+  // Captured motion and the surface (issue 11): their layers and the presses their panels ask for.
+  attachCaptureSurface(viewport, store, (message, kind) =>
+    kind === 'error' ? notices.error(message) : notices.info(message),
+  );
   viewport.setInsetSource(() => {
     const shown = cameraLayer.shown();
     if (shown === null) return null;

@@ -11,6 +11,8 @@ import type { AppContext } from '../ui/context';
 import type { EditorState } from '../ui/editor-state';
 import { mountArcLengthPanel } from '../ui/arc-length/panel';
 import { mountFittingPanel } from '../ui/fitting/panel';
+import { mountCapturePanel } from '../ui/capture/panel';
+import { mountSurfacePanel } from '../ui/surface/panel';
 import { mountOrientationPanel } from '../ui/orientation/panel';
 import { mountSpeedPanel } from '../ui/speed/panel';
 import { mountPointInspector, type InspectorActions } from '../ui/curves/point-inspector';
@@ -41,6 +43,8 @@ export function mountSidePanels(
       { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
       { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
       { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
+      { id: 'capture', label: 'Capture', mount: mountCapturePanel },
+      { id: 'surface', label: 'Surface', mount: mountSurfacePanel },
       { id: 'scene', label: 'Scene', mount: mountSceneSettings },
     ],
     'arc-length',
