@@ -73,9 +73,126 @@ function numberField(
   return input;
 }
 
+/** Enter or leaving the field commits; Escape gives up the entry. */
+function listenForCommit(input: HTMLInputElement, onCommit: () => void, onEscape: () => void) {
+  input.addEventListener('change', onCommit);
+  input.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') onCommit();
+    if (event.key === 'Escape') onEscape();
+  });
+}
+
 export interface InspectorActions {
   insertPoint(): void;
   deletePoint(): void;
+}
+
+/** The selected point, when there is one. */
+function selectedPointOf(
+  store: SceneStore,
+  editor: EditorState,
+): { curveId: string; index: number; point: Vec3 } | null {
+  const { curveId, pointIndex } = editor.selection;
+  if (curveId === null || pointIndex === null) return null;
+  const point = store.scene.curves.find((c) => c.id === curveId)?.points[pointIndex];
+  return point ? { curveId, index: pointIndex, point } : null;
+}
+
+/** The selected point's curve when it is a Hermite curve with a tangent to show, else null. */
+function selectedTangentOf(
+  store: SceneStore,
+  editor: EditorState,
+): { curveId: string; index: number; tangent: Vec3 } | null {
+  const selected = selectedPointOf(store, editor);
+  if (selected === null) return null;
+  const curve = store.scene.curves.find((c) => c.id === selected.curveId)!;
+  if (curve.type !== 'hermite' || curve.points.length < 2) return null;
+  const tangent = hermiteTangentsOf(curve)[selected.index]!;
+  return { curveId: selected.curveId, index: selected.index, tangent };
+}
+
+/** Where the selected tangent comes from, in words. */
+function tangentSourceText(curve: { tangents: readonly unknown[]; points: readonly unknown[] }) {
+  if (curve.tangents.length >= curve.points.length)
+    return 'Set by hand. The handle in the view is at P + T/3.';
+  return curve.tangents.length === 0
+    ? 'Derived from the neighbouring points (Catmull-Rom). Drag its handle or type to set it.'
+    : 'Partly derived from the neighbouring points (Catmull-Rom), partly set by hand.';
+}
+
+/** Never overwrite what the user is typing (or an invalid entry they are fixing). */
+function showValues(inputs: readonly HTMLInputElement[], values: Vec3, force: boolean): void {
+  inputs.forEach((input, i) => {
+    if (!force && (document.activeElement === input || input.hasAttribute('aria-invalid'))) return;
+    input.value = formatCoordinate(values[i]!);
+  });
+}
+
+function showTangent(
+  store: SceneStore,
+  editor: EditorState,
+  parts: ReturnType<typeof buildTangentSection>,
+  force: boolean,
+): void {
+  const selected = selectedTangentOf(store, editor);
+  parts.section.hidden = selected === null;
+  if (selected === null) return;
+  const curve = store.scene.curves.find((c) => c.id === selected.curveId)!;
+  parts.source.textContent = tangentSourceText(curve);
+  parts.derive.disabled = curve.tangents.length === 0;
+  showValues(parts.inputs, selected.tangent, force);
+}
+
+/** The tangent section: heading, source line, three fields and the reset button. */
+function buildTangentSection(onDerive: () => void) {
+  const heading = element('h3', {
+    className: 'section__heading',
+    text: 'Tangent',
+    attributes: { id: 'inspector-tangent-heading' },
+  });
+  const source = element('p', {
+    className: 'hint',
+    attributes: { 'data-test': 'inspector-tangent-source', 'aria-live': 'polite' },
+  });
+  const fields = element('div', { className: 'inspector__fields' });
+  const inputs = AXES.map((axis) =>
+    numberField(
+      fields,
+      `inspector-tangent-${axis}`,
+      `T${axis}`,
+      `${axis} component of the selected point's tangent`,
+    ),
+  );
+  const derive = button(
+    'Derive tangents',
+    'Reset every tangent of this curve to the Catmull-Rom tangents, derived from the neighbouring points',
+    onDerive,
+  );
+  derive.setAttribute('data-test', 'inspector-derive-tangents');
+  const section = element('div', {
+    className: 'inspector__tangent',
+    attributes: { role: 'group', 'aria-labelledby': 'inspector-tangent-heading' },
+    children: [
+      heading,
+      source,
+      fields,
+      element('div', { className: 'inspector__buttons', children: [derive] }),
+    ],
+  });
+  return { section, source, inputs, derive };
+}
+
+/** Insert after and delete the selected point. */
+function buildButtons(actions: InspectorActions): HTMLElement {
+  return element('div', {
+    className: 'inspector__buttons',
+    children: [
+      button('Insert after', 'Insert a point after the selected one (I)', () =>
+        actions.insertPoint(),
+      ),
+      button('Delete point', 'Delete the selected point (Delete)', () => actions.deletePoint()),
+    ],
+  });
 }
 
 export function mountPointInspector(
@@ -100,83 +217,34 @@ export function mountPointInspector(
   const fields = element('div', { className: 'inspector__fields' });
   const message = element('p', {
     className: 'field__message',
-    attributes: { role: 'alert', 'aria-live': 'assertive', 'data-test': 'inspector-message' },
+    attributes: {
+      id: 'inspector-message',
+      role: 'alert',
+      'aria-live': 'assertive',
+      'data-test': 'inspector-message',
+    },
   });
   const inputs = AXES.map((axis) =>
     numberField(fields, `inspector-${axis}`, axis, `${axis} coordinate of the selected point`),
   );
-  const buttons = element('div', {
-    className: 'inspector__buttons',
-    children: [
-      button('Insert after', 'Insert a point after the selected one (I)', () =>
-        actions.insertPoint(),
-      ),
-      button('Delete point', 'Delete the selected point (Delete)', () => actions.deletePoint()),
-    ],
-  });
+  const buttons = buildButtons(actions);
   // The Hermite tangent of the selected point: three fields, where it comes from, and a reset.
-  const tangentHeading = element('h3', {
-    className: 'section__heading',
-    text: 'Tangent',
-    attributes: { id: 'inspector-tangent-heading' },
+  const tangent = buildTangentSection(() => {
+    const selected = selectedPoint();
+    if (selected === null) return;
+    store.update((scene) => deriveTangents(scene, selected.curveId));
+    clearMessage();
+    render(true);
+    // The button is now disabled and would drop the keyboard focus: keep it in the section.
+    if (document.activeElement === tangent.derive || document.activeElement === document.body)
+      tangentInputs[0]!.focus();
   });
-  const tangentSource = element('p', {
-    className: 'hint',
-    attributes: { 'data-test': 'inspector-tangent-source', 'aria-live': 'polite' },
-  });
-  const tangentFields = element('div', { className: 'inspector__fields' });
-  const tangentInputs = AXES.map((axis) =>
-    numberField(
-      tangentFields,
-      `inspector-tangent-${axis}`,
-      `T${axis}`,
-      `${axis} component of the selected point's tangent`,
-    ),
-  );
-  const deriveButton = button(
-    'Derive tangents',
-    'Reset every tangent of this curve to the Catmull-Rom tangents, derived from the neighbouring points',
-    () => {
-      const selected = selectedPoint();
-      if (selected === null) return;
-      store.update((scene) => deriveTangents(scene, selected.curveId));
-      clearMessage();
-      render(true);
-      // The button is now disabled and would drop the keyboard focus: keep it in the section.
-      if (document.activeElement === deriveButton || document.activeElement === document.body)
-        tangentInputs[0]!.focus();
-    },
-  );
-  deriveButton.setAttribute('data-test', 'inspector-derive-tangents');
-  const tangentSection = element('div', {
-    className: 'inspector__tangent',
-    attributes: { role: 'group', 'aria-labelledby': 'inspector-tangent-heading' },
-    children: [
-      tangentHeading,
-      tangentSource,
-      tangentFields,
-      element('div', { className: 'inspector__buttons', children: [deriveButton] }),
-    ],
-  });
+  const { section: tangentSection, inputs: tangentInputs } = tangent;
   root.append(heading, hint, fields, tangentSection, message, buttons);
   container.append(root);
 
-  const selectedPoint = (): { curveId: string; index: number; point: Vec3 } | null => {
-    const { curveId, pointIndex } = editor.selection;
-    if (curveId === null || pointIndex === null) return null;
-    const point = store.scene.curves.find((c) => c.id === curveId)?.points[pointIndex];
-    return point ? { curveId, index: pointIndex, point } : null;
-  };
-
-  /** The selected point's curve when it is a Hermite curve with a tangent to show, else null. */
-  const selectedTangent = (): { curveId: string; index: number; tangent: Vec3 } | null => {
-    const selected = selectedPoint();
-    if (selected === null) return null;
-    const curve = store.scene.curves.find((c) => c.id === selected.curveId)!;
-    if (curve.type !== 'hermite' || curve.points.length < 2) return null;
-    const tangent = hermiteTangentsOf(curve)[selected.index]!;
-    return { curveId: selected.curveId, index: selected.index, tangent };
-  };
+  const selectedPoint = () => selectedPointOf(store, editor);
+  const selectedTangent = () => selectedTangentOf(store, editor);
 
   const allInputs = [...inputs, ...tangentInputs];
   const clearMessage = (): void => {
@@ -198,6 +266,14 @@ export function mountPointInspector(
     return parsed.value;
   };
 
+  /** An edit the store's gate refused (issue 13, item 4): its message at the field. */
+  const refuse = (input: HTMLInputElement, name: string, reason: string, kept: number): void => {
+    message.textContent = `${name}: refused, ${reason}; kept ${formatCoordinate(kept)}`;
+    input.setAttribute('aria-invalid', 'true');
+    input.setAttribute('aria-describedby', 'inspector-message');
+    input.value = formatCoordinate(kept);
+  };
+
   const commit = (axisIndex: number): void => {
     const selected = selectedPoint();
     if (selected === null) return;
@@ -205,7 +281,11 @@ export function mountPointInspector(
     if (value === null) return;
     const point = selected.point.slice() as [number, number, number];
     point[axisIndex] = value;
-    store.update((scene) => movePoint(scene, selected.curveId, selected.index, point));
+    const result = store.update((scene) =>
+      movePoint(scene, selected.curveId, selected.index, point),
+    );
+    if (!result.ok)
+      refuse(inputs[axisIndex]!, AXES[axisIndex]!, result.message, selected.point[axisIndex]!);
     render();
   };
 
@@ -216,23 +296,26 @@ export function mountPointInspector(
     if (value === null) return;
     const tangent = selected.tangent.slice() as [number, number, number];
     tangent[axisIndex] = value;
-    store.update((scene) => setTangent(scene, selected.curveId, selected.index, tangent));
+    const result = store.update((scene) =>
+      setTangent(scene, selected.curveId, selected.index, tangent),
+    );
+    if (!result.ok)
+      refuse(
+        tangentInputs[axisIndex]!,
+        `tangent ${AXES[axisIndex]!}`,
+        result.message,
+        selected.tangent[axisIndex]!,
+      );
     render();
   };
 
-  message.id = 'inspector-message';
-  const listen = (input: HTMLInputElement, onCommit: () => void): void => {
-    input.addEventListener('change', onCommit);
-    input.addEventListener('keydown', (event) => {
-      if (event.key === 'Enter') onCommit();
-      if (event.key === 'Escape') {
-        message.textContent = '';
-        input.removeAttribute('aria-invalid');
-        render(true);
-        input.blur();
-      }
+  const listen = (input: HTMLInputElement, onCommit: () => void): void =>
+    listenForCommit(input, onCommit, () => {
+      message.textContent = '';
+      input.removeAttribute('aria-invalid');
+      render(true);
+      input.blur();
     });
-  };
   inputs.forEach((input, i) => listen(input, () => commit(i)));
   tangentInputs.forEach((input, i) => listen(input, () => commitTangent(i)));
 
@@ -249,31 +332,10 @@ export function mountPointInspector(
     }
     const curve = store.scene.curves.find((c) => c.id === selected.curveId)!;
     heading.textContent = `Point ${selected.index + 1} of ${curve.points.length} · ${curve.name}`;
-    inputs.forEach((input, i) => {
-      // Never overwrite what the user is typing (or an invalid entry they are fixing).
-      if (!force && (document.activeElement === input || input.hasAttribute('aria-invalid')))
-        return;
-      input.value = formatCoordinate(selected.point[i]!);
-    });
+    showValues(inputs, selected.point, force);
   }
-  function renderTangent(force: boolean): void {
-    const selected = selectedTangent();
-    tangentSection.hidden = selected === null;
-    if (selected === null) return;
-    const curve = store.scene.curves.find((c) => c.id === selected.curveId)!;
-    const derived = curve.tangents.length < curve.points.length;
-    tangentSource.textContent = derived
-      ? curve.tangents.length === 0
-        ? 'Derived from the neighbouring points (Catmull-Rom). Drag its handle or type to set it.'
-        : 'Partly derived from the neighbouring points (Catmull-Rom), partly set by hand.'
-      : 'Set by hand. The handle in the view is at P + T/3.';
-    deriveButton.disabled = curve.tangents.length === 0;
-    tangentInputs.forEach((input, i) => {
-      if (!force && (document.activeElement === input || input.hasAttribute('aria-invalid')))
-        return;
-      input.value = formatCoordinate(selected.tangent[i]!);
-    });
-  }
+  const renderTangent = (force: boolean) => showTangent(store, editor, tangent, force);
+
   render();
   let lastSelection = editor.selection;
   const unsubscribers = [
