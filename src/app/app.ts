@@ -38,7 +38,6 @@ import {
 import { setTimeline, setView } from '../sim/edits';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { mountToolbar } from '../ui/toolbar';
-import { attachCaptureSurface } from './capture-surface';
 import { attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
@@ -149,37 +148,38 @@ export async function startApp(
   // Large fits go to the heavy-work worker (started at the first such fit); the view redraws
   // when a result arrives.
   const fits = createFitTracker({ work: createHeavyWorkClient() });
+  // The first frame holds the grid, the axes and the curves only: in software WebGL each
+  // distinct shader program of a frame costs tens of milliseconds to compile (issue 9 §3). The
+  // beads, objects, trails, fit and orientation layers join right after it (addLaterLayers).
   const curveLayer = createCurveLayer();
+  viewport.addLayer(curveLayer);
   const beadLayer = createBeadLayer();
   const objectLayer = createObjectLayer();
-  const layers: SceneLayer[] = [curveLayer, beadLayer, objectLayer];
-  // Other engineers' layers: one failing to build must not take the editor down.
-  for (const create of [createTrailLayer, () => createFitLayer(fits), createOrientationLayer]) {
-    try {
-      layers.push(create());
-    } catch (error) {
-      console.error(error);
-    }
-  }
-  // Frames and cameras (issue 10): the frame lab, the camera frustums and the camera-view inset.
   const frameLabLayer = createFrameLabLayer();
   const cameraLayer = createCameraLayer();
-  layers.push(frameLabLayer, cameraLayer);
-  for (const layer of layers) viewport.addLayer(layer);
-  // Captured motion and the surface (issue 11): their layers and the presses their panels ask for.
-  attachCaptureSurface(viewport, store, (message, kind) =>
-    kind === 'error' ? notices.error(message) : notices.info(message),
-  );
-  viewport.setInsetSource(() => {
-    const shown = cameraLayer.shown();
-    if (shown === null) return null;
-    return {
-      position: shown.position,
-      orientation: shown.orientation,
-      fovDegrees: shown.fovDegrees,
-      placement: shown.view === 'main' ? 'main' : 'inset',
-    };
-  });
+  const addLaterLayers = (): void => {
+    const layers: SceneLayer[] = [beadLayer, objectLayer];
+    // Other engineers' layers: one failing to build must not take the editor down.
+    for (const create of [createTrailLayer, () => createFitLayer(fits), createOrientationLayer]) {
+      try {
+        layers.push(create());
+      } catch (error) {
+        console.error(error);
+      }
+    }
+    layers.push(frameLabLayer, cameraLayer);
+    for (const layer of layers) viewport.addLayer(layer);
+    viewport.setInsetSource(() => {
+      const shown = cameraLayer.shown();
+      if (shown === null) return null;
+      return {
+        position: shown.position,
+        orientation: shown.orientation,
+        fovDegrees: shown.fovDegrees,
+        placement: shown.view === 'main' ? 'main' : 'inset',
+      };
+    });
+  };
 
   const notify = (message: string, kind: 'info' | 'error' = 'info'): void =>
     kind === 'error' ? notices.error(message) : notices.info(message);
@@ -463,13 +463,20 @@ export async function startApp(
 
   const autoplay = options.autoplay ?? !prefersReducedMotion();
   if (autoplay) playback.play();
-  // The first frame is drawn right away, not one animation frame later; then the panels. The
+  // The first frame is drawn right away, not one animation frame later. The
   // toolbar and the timeline took their height from the view since it was created: measure it
   // again first, so the first frame has the final size and the resize observer's first call
   // (which would reallocate the drawing buffer behind the first frame's draw) finds nothing to do.
   viewport.resize();
   tick(performance.now());
-  await new Promise((resolve) => setTimeout(resolve, 0));
+  // Once that frame is on screen (the next animation frame), the other layers; once they are
+  // drawn, the panels.
+  const afterNextFrame = (): Promise<void> =>
+    new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+  await afterNextFrame();
+  addLaterLayers();
+  sceneChanged = true;
+  await afterNextFrame();
   await mountPanels();
 
   return {
