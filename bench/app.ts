@@ -11,21 +11,30 @@
  *
  * The heavy scene is opened the way a student opens it: as a link (#s=…) encoded by the sim codec.
  * Prints a table and writes bench/results/app.json.
+ *
+ * First frame from outside (issue 9 §3, target ≤ 0.8 s): navigation → the animation frame after
+ * the first WebGL draw call (browser-page.ts recordFirstDrawFrame), five fresh loads. On a shared,
+ * loaded machine the absolute figure says more about the load than about the app; to compare two
+ * versions, build the old one into a folder (`npx vite build --outDir /tmp/old --emptyOutDir`)
+ * and run with BENCH_APP_BASELINE=/tmp/old: loads of the two builds alternate in the same
+ * minutes, and the table gives the medians and their ratio.
  */
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import type { Page } from 'playwright';
+import type { Browser, Page } from 'playwright';
 import { encodeScene } from '../src/sim/codec';
 import { createCurveSpec, createObject, createScene, defaultScene } from '../src/sim/default-scene';
 import type { Scene } from '../src/sim/scene';
 import { buildHash } from '../src/sim/link';
 import {
+  firstDrawFrameOf,
   labStats as stats,
   launchChromium,
   measurePlayback,
   OUT_DIR,
   root,
+  serveBuild,
   serveProductionBuild,
   waitForFirstFrame,
   type Playback,
@@ -38,6 +47,43 @@ const VIEWPORT = { width: 1280, height: 800 };
 const WARM_UP_MILLISECONDS = 1500;
 const SAMPLE_MILLISECONDS = 5000;
 const FIRST_FRAME_RUNS = 3;
+const OUTSIDE_RUNS = 5;
+const PAIRED_RUNS = 8;
+
+/**
+ * First frame from outside: OUTSIDE_RUNS loads of this build, and, when BENCH_APP_BASELINE names
+ * an older build's folder, PAIRED_RUNS alternating loads of both (old, new, old, new, …).
+ */
+async function firstFramesFromOutside(browser: Browser, url: string) {
+  const runs: number[] = [];
+  for (let run = 0; run < OUTSIDE_RUNS; run += 1) {
+    runs.push(await firstDrawFrameOf(browser, url, VIEWPORT));
+  }
+  const baselineDir = process.env.BENCH_APP_BASELINE;
+  if (!baselineDir) return { runs, median: median(runs), paired: null };
+  const baseline = await serveBuild(baselineDir);
+  try {
+    const old: number[] = [];
+    const now: number[] = [];
+    for (let run = 0; run < PAIRED_RUNS; run += 1) {
+      old.push(await firstDrawFrameOf(browser, baseline.url, VIEWPORT));
+      now.push(await firstDrawFrameOf(browser, url, VIEWPORT));
+    }
+    return {
+      runs,
+      median: median(runs),
+      paired: {
+        baselineDir,
+        baselineRuns: old,
+        runs: now,
+        ratio: median(now) / median(old),
+        pairRatios: now.map((value, i) => value / old[i]!),
+      },
+    };
+  } finally {
+    await baseline.close();
+  }
+}
 
 /** A 50-point curve winding through 3D, 1,000 beads per set, 100 objects at varied speeds. */
 export function heavyScene(): Scene {
@@ -93,6 +139,7 @@ export const appSuite: BenchmarkSuite = {
     const size = gzippedJavaScript();
     const url = server.url;
     try {
+      const outside = await firstFramesFromOutside(browser, url);
       const firstFrames: number[] = [];
       let defaultPlayback = { fps: 0, jsMillisecondsPerFrame: 0 };
       for (let run = 0; run < FIRST_FRAME_RUNS; run += 1) {
@@ -152,6 +199,7 @@ export const appSuite: BenchmarkSuite = {
         viewport: VIEWPORT,
         firstFrameMilliseconds: median(firstFrames),
         firstFrameRuns: firstFrames,
+        firstFrameFromOutside: outside,
         defaultScene: defaultPlayback,
         heavyScene: {
           ...loaded,
@@ -163,6 +211,7 @@ export const appSuite: BenchmarkSuite = {
         javascript: size,
         targets: {
           firstFrameMilliseconds: 1000,
+          firstFrameFromOutsideMilliseconds: 800,
           fps: 60,
           jsMillisecondsPerFrame: 2,
           gzipBytes: 250 * 1024,
@@ -178,6 +227,22 @@ export const appSuite: BenchmarkSuite = {
         met: ok ? 'yes' : 'no',
       });
       console.table([
+        row(
+          'navigation → frame after the first WebGL draw (outside)',
+          `${outside.median.toFixed(0)} ms`,
+          '≤ 800 ms',
+          outside.median <= 800,
+        ),
+        ...(outside.paired === null
+          ? []
+          : [
+              row(
+                'the same, this build / baseline (paired, medians)',
+                `${median(outside.paired.runs).toFixed(0)} / ${median(outside.paired.baselineRuns).toFixed(0)} ms = ${outside.paired.ratio.toFixed(2)}`,
+                '< 1',
+                outside.paired.ratio < 1,
+              ),
+            ]),
         row(
           'navigation → first frame (default scene)',
           `${results.firstFrameMilliseconds.toFixed(0)} ms`,

@@ -28,8 +28,14 @@ export interface ProductionServer {
 /** `vite build` into dist/, then `vite preview` on a free port of 127.0.0.1. */
 export async function serveProductionBuild(): Promise<ProductionServer> {
   await build({ root, logLevel: 'warn', build: { outDir: OUT_DIR } });
+  return serveBuild(OUT_DIR);
+}
+
+/** `vite preview` of an existing build folder (e.g. an older build to compare with). */
+export async function serveBuild(outDir: string): Promise<ProductionServer> {
   const server = await preview({
     root,
+    build: { outDir },
     preview: { host: '127.0.0.1', port: 0 },
     logLevel: 'warn',
   });
@@ -106,3 +112,80 @@ export function recordLongTasks(): void {
 
 export const longTasks = (page: Page): Promise<[number, number][]> =>
   page.evaluate(() => (window as unknown as { __longTasks: [number, number][] }).__longTasks);
+
+/**
+ * An init script for the first frame as seen from outside the app (issue 9 §3): it wraps the
+ * WebGL draw calls, and in the animation frame after the first one writes performance.now()
+ * (milliseconds after navigation start) to `window.__firstDrawFrame`. Self-contained: Playwright
+ * sends its source to the page.
+ */
+export function recordFirstDrawFrame(): void {
+  const page = window as unknown as {
+    __firstDraw?: number;
+    __firstDrawFrame?: number;
+    /** Shader programs linked before the animation frame after the first draw. */
+    __programsBeforeFirstFrame?: number;
+  };
+  page.__programsBeforeFirstFrame = 0;
+  for (const prototype of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
+    const link = prototype.linkProgram;
+    prototype.linkProgram = function (this: WebGLRenderingContext, program: WebGLProgram) {
+      if (page.__firstDrawFrame === undefined) page.__programsBeforeFirstFrame! += 1;
+      return link.call(this, program);
+    };
+  }
+  const names = ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced'];
+  for (const prototype of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype]) {
+    const methods = prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const name of names) {
+      const original = methods[name];
+      if (typeof original !== 'function') continue;
+      methods[name] = function (this: unknown, ...args: unknown[]) {
+        if (page.__firstDraw === undefined) {
+          page.__firstDraw = performance.now();
+          requestAnimationFrame(() => {
+            page.__firstDrawFrame = performance.now();
+          });
+        }
+        return original.apply(this, args);
+      };
+    }
+  }
+}
+
+/** Opens `url` in a fresh context and returns recordFirstDrawFrame's figure (ms). */
+export async function firstDrawFrameOf(
+  browser: Browser,
+  url: string,
+  viewport: { width: number; height: number },
+): Promise<number> {
+  return (await firstDrawOf(browser, url, viewport)).millis;
+}
+
+/** recordFirstDrawFrame's figures for `url` opened in a fresh context. */
+export async function firstDrawOf(
+  browser: Browser,
+  url: string,
+  viewport: { width: number; height: number },
+): Promise<{ millis: number; programs: number }> {
+  const context = await browser.newContext({ viewport });
+  try {
+    const page = await context.newPage();
+    await page.addInitScript(recordFirstDrawFrame);
+    await page.goto(url);
+    await page.waitForFunction(
+      () => (window as unknown as { __firstDrawFrame?: number }).__firstDrawFrame !== undefined,
+      null,
+      { timeout: 60_000 },
+    );
+    return await page.evaluate(() => {
+      const figures = window as unknown as {
+        __firstDrawFrame: number;
+        __programsBeforeFirstFrame: number;
+      };
+      return { millis: figures.__firstDrawFrame, programs: figures.__programsBeforeFirstFrame };
+    });
+  } finally {
+    await context.close();
+  }
+}
