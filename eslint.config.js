@@ -114,4 +114,16 @@ export default tseslint.config(
       'no-restricted-properties': ['error', ...noMathInUi],
     },
   },
+  // A panel is a view model plus a thin DOM part (issue 9): no function in src/ui longer than
+  // ~150 lines. The three below are still single closures and are to be split the same way.
+  {
+    files: ['src/ui/**/*.ts'],
+    rules: {
+      'max-lines-per-function': ['error', { max: 150, skipBlankLines: true, skipComments: true }],
+    },
+  },
+  {
+    files: ['src/ui/fitting/panel.ts', 'src/ui/orientation/panel.ts', 'src/ui/plot/plot.ts'],
+    rules: { 'max-lines-per-function': 'off' },
+  },
 );
