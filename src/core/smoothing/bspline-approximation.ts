@@ -21,6 +21,7 @@
  */
 import { findSpan } from '../curves/bspline-basis';
 import { createBSpline, type BSplineCurve } from '../curves/bspline';
+import { bandCholeskyFactor, bandCholeskySolveColumns } from '../fitting/band-cholesky';
 import { fitKnots } from '../fitting/bspline-fit';
 import { CHOLESKY_PIVOT_RELATIVE } from '../tolerance';
 import type { Vec3 } from '../vector';
@@ -160,7 +161,8 @@ export function bsplineApproximationChannelsInto(
   const low = knots[order - 1]!;
   const high = knots[n]!;
   const toParameter = (t: number) => low + ((t - start) / (end - start)) * (high - low);
-  // Banded NᵀN: band[i][d] = (NᵀN)[i][i + d], d = 0 … k − 1; right side NᵀP (n × 3).
+  // Banded NᵀN in the lower-band layout of fitting/band-cholesky.ts (w = k):
+  // band[i·k + (k − 1) − d] = (NᵀN)[i][i − d], d = 0 … k − 1; right side NᵀP (n × 3).
   const band = new Float64Array(n * order);
   const rhs = new Float64Array(n * 3);
   const values = new Float64Array(order);
@@ -180,13 +182,15 @@ export function bsplineApproximationChannelsInto(
       const va = values[a]!;
       if (va === 0) continue;
       const row = first + a;
-      for (let b = a; b < order; b++) band[row * order + (b - a)]! += va * values[b]!;
+      // (NᵀN)[first + b][row] for b ≥ a, in row first + b at column offset a − b.
+      for (let b = a; b < order; b++)
+        band[(first + b) * order + (order - 1) + (a - b)]! += va * values[b]!;
       rhs[row * 3]! += va * cx[j]!;
       rhs[row * 3 + 1]! += va * cy[j]!;
       rhs[row * 3 + 2]! += va * cz[j]!;
     }
   }
-  const solved = bandCholeskySolve(band, rhs, n, order);
+  const solved = solveNormalEquations(band, rhs, n, order);
   if (!solved) {
     return {
       ok: false,
@@ -230,10 +234,31 @@ export function bsplineApproximationChannelsInto(
 }
 
 /**
- * @internal In-place banded Cholesky LLᵀ of the symmetric positive definite matrix stored as
- * band[i·w + d] = A[i][i + d] (w = half-bandwidth + 1), then forward and back substitution on the
- * three right-hand columns of rhs (overwritten with the solution). False on a pivot below
+ * The banded normal equations (lower-band layout, w = k) solved for the three right-hand columns
+ * of rhs (overwritten), by core/fitting's banded Cholesky; false on a pivot below
  * CHOLESKY_PIVOT_RELATIVE × the largest diagonal entry (as core/fitting's dense Cholesky).
+ */
+function solveNormalEquations(
+  band: Float64Array,
+  rhs: Float64Array,
+  n: number,
+  width: number,
+): boolean {
+  let largest = 0;
+  for (let i = 0; i < n; i++) largest = Math.max(largest, band[i * width + width - 1]!);
+  if (!bandCholeskyFactor(band, n, width, CHOLESKY_PIVOT_RELATIVE * largest)) return false;
+  bandCholeskySolveColumns(band, n, width, rhs, 3);
+  return true;
+}
+
+/**
+ * @internal In-place banded Cholesky LLᵀ of the symmetric positive definite matrix stored as
+ * band[i·w + d] = A[i][i + d] (w = half-bandwidth + 1; the factor is left there transposed,
+ * band[p·w + (i − p)] = L[i][p]), then forward and back substitution on the three right-hand
+ * columns of rhs (overwritten with the solution). False on a pivot below
+ * CHOLESKY_PIVOT_RELATIVE × the largest diagonal entry (as core/fitting's dense Cholesky).
+ * Kept for its callers; it runs core/fitting/band-cholesky.ts on the lower band (the same
+ * arithmetic in the same order).
  */
 export function bandCholeskySolve(
   band: Float64Array,
@@ -241,39 +266,16 @@ export function bandCholeskySolve(
   n: number,
   width: number,
 ): boolean {
-  let largest = 0;
-  for (let i = 0; i < n; i++) largest = Math.max(largest, band[i * width]!);
-  const threshold = CHOLESKY_PIVOT_RELATIVE * largest;
+  const lower = new Float64Array(n * width);
   for (let i = 0; i < n; i++) {
-    // L[i][i]² = A[i][i] − Σ_{p<i} L[i][p]²; L stored transposed in the band: band[p·w + (i − p)] = L[i][p].
-    let diagonal = band[i * width]!;
-    for (let p = Math.max(0, i - width + 1); p < i; p++) {
-      const l = band[p * width + (i - p)]!;
-      diagonal -= l * l;
-    }
-    if (!(diagonal > threshold)) return false;
-    const pivot = Math.sqrt(diagonal);
-    band[i * width] = pivot;
-    for (let j = i + 1; j < Math.min(n, i + width); j++) {
-      let sum = band[i * width + (j - i)]!;
-      for (let p = Math.max(0, j - width + 1); p < i; p++) {
-        sum -= band[p * width + (i - p)]! * band[p * width + (j - p)]!;
-      }
-      band[i * width + (j - i)] = sum / pivot;
+    for (let d = 0; d < width && i + d < n; d++) {
+      lower[(i + d) * width + width - 1 - d] = band[i * width + d]!;
     }
   }
-  for (let c = 0; c < 3; c++) {
-    for (let i = 0; i < n; i++) {
-      let sum = rhs[i * 3 + c]!;
-      for (let p = Math.max(0, i - width + 1); p < i; p++)
-        sum -= band[p * width + (i - p)]! * rhs[p * 3 + c]!;
-      rhs[i * 3 + c] = sum / band[i * width]!;
-    }
-    for (let i = n - 1; i >= 0; i--) {
-      let sum = rhs[i * 3 + c]!;
-      for (let j = i + 1; j < Math.min(n, i + width); j++)
-        sum -= band[i * width + (j - i)]! * rhs[j * 3 + c]!;
-      rhs[i * 3 + c] = sum / band[i * width]!;
+  if (!solveNormalEquations(lower, rhs, n, width)) return false;
+  for (let i = 0; i < n; i++) {
+    for (let d = 0; d < width && i + d < n; d++) {
+      band[i * width + d] = lower[(i + d) * width + width - 1 - d]!;
     }
   }
   return true;

@@ -13,6 +13,7 @@ import {
   alignQuaternionSigns,
   applySmootherToChannels,
   applySmootherToChannelsInto,
+  bandCholeskySolve,
   channelsOf,
   createChannels,
   createQuaternionChannels,
@@ -377,5 +378,45 @@ describe('orientation channels', () => {
     expect(() =>
       smoothOrientationChannelsInto({ ...createQuaternionChannels(1), x: good.x }, good, [1]),
     ).toThrow(RangeError);
+  });
+});
+
+describe('bandCholeskySolve (upper band, on core/fitting/band-cholesky.ts)', () => {
+  it('solves a banded positive definite system for three right sides (residual ≤ 1e-12)', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 30 }),
+        fc.integer({ min: 1, max: 5 }),
+        fc.array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: 400, maxLength: 400 }),
+        (n, width, random) => {
+          // A = diagonally dominant: |off-diagonal| ≤ 1, diagonal 2·width + random.
+          const a = (i: number, j: number) =>
+            i === j
+              ? 2 * width + Math.abs(random[i % 400]!)
+              : Math.abs(i - j) < width
+                ? random[(7 * Math.min(i, j) + Math.abs(i - j)) % 400]!
+                : 0;
+          const band = new Float64Array(n * width);
+          for (let i = 0; i < n; i++)
+            for (let d = 0; d < width && i + d < n; d++) band[i * width + d] = a(i, i + d);
+          const b = Float64Array.from({ length: 3 * n }, (_, k) => random[(k * 13) % 400]!);
+          const x = Float64Array.from(b);
+          expect(bandCholeskySolve(band, x, n, width)).toBe(true);
+          for (let i = 0; i < n; i++) {
+            for (let c = 0; c < 3; c++) {
+              let sum = 0;
+              for (let j = 0; j < n; j++) sum += a(i, j) * x[j * 3 + c]!;
+              expect(Math.abs(sum - b[i * 3 + c]!)).toBeLessThanOrEqual(1e-12);
+            }
+          }
+        },
+      ),
+      { numRuns: 100 },
+    );
+  });
+
+  it('refuses a singular matrix (a zero row)', () => {
+    const band = Float64Array.from([1, 0, 0, 0, 1, 0]); // diag(1, 0, 1), width 2
+    expect(bandCholeskySolve(band, new Float64Array(9), 3, 2)).toBe(false);
   });
 });
