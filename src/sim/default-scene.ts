@@ -17,6 +17,7 @@ import type {
 } from './scene';
 import { SCENE_VERSION } from './scene';
 import { frameAndCameraSamples } from './frames/examples';
+import { lagScene, noisySpikesScene, valleyScene } from './capture/examples';
 
 export const DEFAULT_CATMULL_ROM: CurveSpec['catmullRom'] = {
   parametrization: 'centripetal',
@@ -324,6 +325,25 @@ export const sampleScenes: readonly SampleScene[] = [
     scene: slerpScene(),
   },
   ...frameAndCameraSamples(),
+  // Captured motion and surfaces (issue 11).
+  {
+    id: 'capture-spikes',
+    title: 'A noisy path with spikes',
+    description: 'The lecture’s smoothing: 3-point average vs 5-point cubic vs a Gaussian.',
+    scene: noisySpikesScene(defaultScene()),
+  },
+  {
+    id: 'capture-lag',
+    title: 'When lag matters',
+    description: 'A live capture: the causal One Euro filter vs a wide Gaussian.',
+    scene: lagScene(defaultScene()),
+  },
+  {
+    id: 'surface-valley',
+    title: 'A valley between two hills',
+    description: 'Plane cut vs valley following vs the geodesic, with their lengths.',
+    scene: valleyScene(defaultScene()),
+  },
   {
     id: 'square-star-resampled',
     title: 'Square to star: resampled',

@@ -20,20 +20,19 @@ import type {
   SceneCaptureGenerator,
 } from '../scene';
 import { captureFitsInLink, importCaptureCsv, type CsvProblem } from './csv-import';
-import { generateFromSpec, NOISY_SPIKES_EXAMPLE } from './generator-spec';
+import { generateFromSpec } from './generator-spec';
+import { withCapture } from './defaults';
+import { DEFAULT_CAPTURE, DEFAULT_GENERATOR, SMOOTHER_COLORS } from './defaults';
 import { addPathCurve, type PathCurveResult } from './path-curve';
 
-/** One colour per smoother, in the order they are added (distinct from the object colours). */
-export const SMOOTHER_COLORS = ['#d6336c', '#1c7ed6', '#2f9e44', '#f08c00', '#7048e8', '#0c8599'];
-
-export const DEFAULT_GENERATOR = NOISY_SPIKES_EXAMPLE as SceneCaptureGenerator;
-
-/** The lecture's comparison: 3-point average, 5-point cubic, a Gaussian of σ = 2 samples. */
-export const LECTURE_SMOOTHERS: readonly SmootherSpec[] = [
-  { method: 'three-point', passes: 1 },
-  { method: 'five-point-cubic', ends: 'lecture' },
-  { method: 'convolution', kernel: { shape: 'gaussian', sigma: 2 }, ends: 'mirror' },
-];
+export {
+  DEFAULT_CAPTURE,
+  DEFAULT_GENERATOR,
+  LECTURE_SMOOTHERS,
+  SMOOTHER_COLORS,
+  smoothersOf,
+  withCapture,
+} from './defaults';
 
 /** A new smoother of each method, with the parameters the panel starts from. */
 export const SMOOTHER_DEFAULTS: Readonly<Record<SmootherSpec['method'], SmootherSpec>> = {
@@ -44,24 +43,6 @@ export const SMOOTHER_DEFAULTS: Readonly<Record<SmootherSpec['method'], Smoother
   bspline: { method: 'bspline', controlPoints: 20, order: 4 },
   'one-euro': { method: 'one-euro', minCutoff: 1, beta: 0.5 },
 };
-
-export function smoothersOf(specs: readonly SmootherSpec[]): CaptureSmoother[] {
-  return specs.map((smoother, i) => ({
-    id: `smoother-${i + 1}`,
-    color: SMOOTHER_COLORS[i % SMOOTHER_COLORS.length]!,
-    smoother,
-  }));
-}
-
-export const DEFAULT_CAPTURE: CaptureSpec = {
-  source: { kind: 'generator', generator: DEFAULT_GENERATOR },
-  smoothers: smoothersOf(LECTURE_SMOOTHERS),
-};
-
-export const withCapture = (scene: Scene, capture: CaptureSpec | null): Scene => ({
-  ...scene,
-  capture,
-});
 
 const captureOrDefault = (scene: Scene): CaptureSpec => scene.capture ?? DEFAULT_CAPTURE;
 

@@ -16,6 +16,9 @@ import {
 import { DEFAULT_BOUNDS, insideBounds } from '../../core/surface/height-field';
 import { addPathCurve, type PathCurveResult } from '../capture/path-curve';
 import { SCENE_LIMITS } from '../limits';
+import { DEFAULT_SURFACE, withSurface } from './defaults';
+
+export { DEFAULT_SURFACE, withSurface } from './defaults';
 import { memoPerValue } from '../memo';
 import type { Scene, SurfacePathKind, SurfaceSceneSpec } from '../scene';
 
@@ -41,15 +44,6 @@ export const SURFACE_PATH_COLORS: Readonly<Record<SurfacePathKind, string>> = {
   geodesic: '#d6336c',
 };
 
-/** Two hills with A and B on either side of the valley between them (the example). */
-export const DEFAULT_SURFACE: SurfaceSceneSpec = {
-  surface: { kind: 'preset', ...TWO_HILLS },
-  a: [-2.2, 1.5],
-  b: [2.2, -1.5],
-  paths: ['planeCut', 'valley', 'geodesic'],
-  pathCurveId: null,
-};
-
 /** The preset of each kind with the parameters the panel starts from. */
 export const SURFACE_PRESETS: Readonly<Record<string, SurfaceSpec>> = {
   hills: { kind: 'preset', ...TWO_HILLS },
@@ -57,11 +51,6 @@ export const SURFACE_PRESETS: Readonly<Record<string, SurfaceSpec>> = {
   paraboloid: { kind: 'preset', preset: 'paraboloid', curvature: 0.2 },
   terrain: { kind: 'preset', preset: 'terrain', amplitude: 0.4, frequencyX: 1.2, frequencyZ: 0.9 },
 };
-
-export const withSurface = (scene: Scene, surface: SurfaceSceneSpec | null): Scene => ({
-  ...scene,
-  surface,
-});
 
 const surfaceOrDefault = (scene: Scene): SurfaceSceneSpec => scene.surface ?? DEFAULT_SURFACE;
 
