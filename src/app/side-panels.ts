@@ -15,6 +15,8 @@ import { mountCapturePanel } from '../ui/capture/panel';
 import { mountSurfacePanel } from '../ui/surface/panel';
 import { mountOrientationPanel } from '../ui/orientation/panel';
 import { mountSpeedPanel } from '../ui/speed/panel';
+import { mountFramesPanel } from '../ui/frames/panel';
+import { mountCameraPanel } from '../ui/camera/panel';
 import { mountPointInspector, type InspectorActions } from '../ui/curves/point-inspector';
 import { mountSceneSettings } from '../ui/scene-settings';
 import { mountSidePanel, type SidePanel } from '../ui/side-panel';
@@ -43,6 +45,8 @@ export function mountSidePanels(
       { id: 'speed', label: 'Speed', mount: mountSpeedPanel },
       { id: 'orientation', label: 'Orientation', mount: mountOrientationPanel },
       { id: 'fitting', label: 'Fitting', mount: mountFittingPanel },
+      { id: 'frames', label: 'Frames', mount: mountFramesPanel },
+      { id: 'cameras', label: 'Cameras', mount: mountCameraPanel },
       { id: 'capture', label: 'Capture', mount: mountCapturePanel },
       { id: 'surface', label: 'Surface', mount: mountSurfacePanel },
       { id: 'scene', label: 'Scene', mount: mountSceneSettings },
