@@ -10,7 +10,7 @@
  * changes; sizes follow the camera like the beads.
  *
  * The fit comes from a FitTracker (sim/fitting/fit-tracker.ts): a large fit is computed in the
- * heavy-work worker, and until it arrives the layer draws the samples only (`state().computing`)
+ * heavy-work worker, and until it arrives the layer draws the samples only (`computing()`)
  * while the view keeps rendering; the app redraws when the tracker reports the result.
  */
 import {
@@ -54,14 +54,14 @@ export interface FitLayerState {
   readonly samples: readonly Vec3[];
   /** P(t) at the current frame, or null outside the sample times or without a fit. */
   readonly marker: Vec3 | null;
-  /** True while the fit of the scene's samples is being computed in the worker. */
-  readonly computing: boolean;
 }
 
 export interface FitLayer extends SceneLayer {
   beforeRender(camera: PerspectiveCamera, target: Vector3): void;
   /** What is drawn now (copies; for tests). */
   state(): FitLayerState;
+  /** True while the fit of the scene's samples is being computed in the worker. */
+  computing(): boolean;
 }
 
 function setLine(geometry: BufferGeometry, points: readonly Vec3[]): void {
@@ -176,8 +176,8 @@ export function createFitLayer(fits: FitTracker = createFitTracker({ work: null 
       controlPoints: fit ? [...fit.controlPoints] : [],
       samples: samples.positions(),
       marker: markerPoint,
-      computing,
     }),
+    computing: () => computing,
     dispose() {
       samples.dispose();
       controls.dispose();

@@ -78,7 +78,8 @@ describe('fit layer with the worker', () => {
     layer.update(scene, 0, context);
     // The update only posts the job: far less than the fit itself.
     expect(performance.now() - before).toBeLessThan(50);
-    expect(layer.state()).toMatchObject({ computing: true, curve: [], controlPoints: [] });
+    expect(layer.computing()).toBe(true);
+    expect(layer.state()).toMatchObject({ curve: [], controlPoints: [] });
     expect(layer.state().samples).toHaveLength(m);
     const { ticks, frames, millis } = await liveWhile(ready);
     // A blocked thread would run about one of each in the whole time.
@@ -86,7 +87,7 @@ describe('fit layer with the worker', () => {
     expect(frames).toBeGreaterThan(2);
     layer.update(scene, 0, context);
     const drawn = layer.state();
-    expect(drawn.computing).toBe(false);
+    expect(layer.computing()).toBe(false);
     const here = fitOf(spec);
     expect(here.ok).toBe(true);
     if (!here.ok) return;
@@ -120,7 +121,7 @@ describe('fit layer with the worker', () => {
     const spec = specOf(50, 8);
     layer.update(withFit(spec), 0, context);
     const here = fitOf(spec);
-    expect(layer.state().computing).toBe(false);
+    expect(layer.computing()).toBe(false);
     expect(here.ok && layer.state().controlPoints).toEqual(here.ok && here.controlPoints);
     expect(tracker.jobsStarted).toBe(0);
     layer.dispose();
