@@ -117,6 +117,8 @@ export function createCameraLayer(): CameraLayer {
     lines,
     update(scene: Scene, frame: number) {
       evaluated = evaluateCameras(scene, frame);
+      object.visible = evaluated.length > 0;
+      if (evaluated.length === 0) return;
       const attribute = ensure(evaluated.length);
       const array = attribute.array as Float32Array;
       let k = 0;
