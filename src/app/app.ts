@@ -38,6 +38,7 @@ import {
 import { setTimeline, setView } from '../sim/edits';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { mountToolbar } from '../ui/toolbar';
+import { attachCaptureSurface } from './capture-surface';
 import { attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
@@ -158,6 +159,10 @@ export async function startApp(
   const frameLabLayer = createFrameLabLayer();
   const cameraLayer = createCameraLayer();
   const addLaterLayers = (): void => {
+    // Captured motion and the surface (issue 11): their layers and the presses their panels ask for.
+    attachCaptureSurface(viewport, store, (message, kind) =>
+      kind === 'error' ? notices.error(message) : notices.info(message),
+    );
     const layers: SceneLayer[] = [beadLayer, objectLayer];
     // Other engineers' layers: one failing to build must not take the editor down.
     for (const create of [createTrailLayer, () => createFitLayer(fits), createOrientationLayer]) {

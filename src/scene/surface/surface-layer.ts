@@ -69,6 +69,13 @@ function lineGeometry(points: readonly Vec3[], lift = 0): BufferGeometry {
   return geometry;
 }
 
+/** A geometry with an empty position attribute (three.js reads it for bounds). */
+function emptyGeometry(): BufferGeometry {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute([], 3));
+  return geometry;
+}
+
 function meshGeometry(surface: HeightField): BufferGeometry {
   const grid = sampleGrid(surface, MESH_SIZE, MESH_SIZE);
   const n = MESH_SIZE;
@@ -102,10 +109,10 @@ export function createSurfaceLayer(): SurfaceLayer {
   const object = new Group();
   object.name = 'surface';
   const meshMaterial = new MeshLambertMaterial({ color: SURFACE_COLOR, side: DoubleSide });
-  const mesh = new Mesh(new BufferGeometry(), meshMaterial);
+  const mesh = new Mesh(emptyGeometry(), meshMaterial);
   mesh.name = 'surface mesh';
   const contours = new LineSegments(
-    new BufferGeometry(),
+    emptyGeometry(),
     new LineBasicMaterial({ color: CONTOUR_COLOR, transparent: true, opacity: 0.55 }),
   );
   const paths = new Group();
