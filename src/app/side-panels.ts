@@ -20,6 +20,9 @@ import { mountCameraPanel } from '../ui/camera/panel';
 import { mountPointInspector, type InspectorActions } from '../ui/curves/point-inspector';
 import { mountSceneSettings } from '../ui/scene-settings';
 import { mountSidePanel, type SidePanel } from '../ui/side-panel';
+import { mountKeyframesPanel } from '../ui/inbetween/panel';
+import { mountScriptPanel } from '../ui/script/panel';
+import { mountScriptWiring } from '../ui/script/wiring';
 
 export interface SidePanels {
   readonly side: SidePanel;
@@ -49,10 +52,14 @@ export function mountSidePanels(
       { id: 'cameras', label: 'Cameras', mount: mountCameraPanel },
       { id: 'capture', label: 'Capture', mount: mountCapturePanel },
       { id: 'surface', label: 'Surface', mount: mountSurfacePanel },
+      { id: 'keyframes', label: 'Keyframes', mount: mountKeyframesPanel },
+      { id: 'script', label: 'Script', mount: mountScriptPanel },
       { id: 'scene', label: 'Scene', mount: mountSceneSettings },
     ],
     'arc-length',
   );
   mountPointInspector(side.header, store, editor, actions);
+  // The script's bars go on the timeline (the app's footer beside this column).
+  mountScriptWiring(main.parentElement?.querySelector('.app__timeline') ?? null, context, editor);
   return { side, orientationGizmo };
 }
