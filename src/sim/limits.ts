@@ -131,7 +131,9 @@ export const SCENE_LIMITS = {
   /**
    * Grid vertices per side for the greedy walk and the heat geodesic. surfacePaths on two hills
    * took 0.3–0.5 s at 32, 48 and 64 per side on this machine under load (the RK4 descent and
-   * plane cut are a fixed part of it); the panel uses 48, computed in the heavy-work worker.
+   * plane cut are a fixed part of it); 48 it is. They are computed on the main thread once per
+   * surface value (one task of that size after each edit of the surface or A/B; moving them to
+   * the heavy-work worker is still to do).
    */
   surfaceGrid: 48,
   /** Half-size of a surface's ground rectangle (|x|, |z| at most this). */

@@ -92,8 +92,9 @@ export type SurfacePathsOutcome =
 
 /**
  * The four paths between A and B, or why there are none (the formula does not parse, a height
- * is not finite). Cached per surface value; the panel computes it in the heavy-work worker
- * (sim/work 'surface-paths') and hands the result in with `rememberSurfacePaths`.
+ * is not finite). Cached per surface value, shared by the panel and the 3D layer. Computed on
+ * the calling thread (0.3–0.5 s for two hills on a loaded 2-core machine, see limits.ts
+ * surfaceGrid); a heavy-work worker job for it is not written yet.
  */
 const pathsCache = new WeakMap<SurfaceSceneSpec, SurfacePathsOutcome>();
 
@@ -113,10 +114,6 @@ export function computeSurfacePaths(spec: SurfaceSceneSpec): SurfacePathsOutcome
 /** The cached paths of `spec`, or null when they have not been computed yet. */
 export const cachedSurfacePaths = (spec: SurfaceSceneSpec): SurfacePathsOutcome | null =>
   pathsCache.get(spec) ?? null;
-
-export function rememberSurfacePaths(spec: SurfaceSceneSpec, outcome: SurfacePathsOutcome): void {
-  pathsCache.set(spec, outcome);
-}
 
 /** The paths of `spec`, computed here (on the calling thread) when not cached. */
 export function surfacePathsOf(spec: SurfaceSceneSpec): SurfacePathsOutcome {

@@ -3,9 +3,10 @@
  * (its syntax error shown with a caret at the position), A and B typed or picked with a click on
  * the mesh, the paths between them (plane cut, valley by RK4 descent, the greedy grid walk, the
  * heat-method geodesic) with their lengths, and "ride" to make one a curve that the object
- * follows standing on the surface (up = the surface normal). The paths are computed in the
- * heavy-work worker when one is given (the panel says "computing…" meanwhile); the 3D view draws
- * the mesh, contours, A, B and the paths (scene/surface/surface-layer.ts).
+ * follows standing on the surface (up = the surface normal). The paths are computed on the main
+ * thread after the panel has said "Computing the paths…" (one task of 0.3–0.5 s on a loaded
+ * machine; not yet in the heavy-work worker); the 3D view draws the mesh, contours, A, B and the
+ * paths (scene/surface/surface-layer.ts).
  */
 import type { SurfacePathKind } from '../../sim/scene';
 import {
