@@ -7,15 +7,18 @@ import { SCENE_LIMITS } from '../limits';
 import type { CameraSpec, Scene } from '../scene';
 
 /**
- * A camera on `curveId` at constant speed looking at the origin, world up, 50° field of view,
- * its view in the inset. The id is the next free `camera-n`.
+ * The first `camera-n` (n = 1, 2, …) not taken: default-scene.ts `nextId`, repeated here because
+ * default-scene.ts imports this file for its examples.
  */
-/** The first `camera-n` (n = 1, 2, …) not taken (default-scene.ts nextId, kept here without its import). */
 function nextCameraId(taken: Iterable<string>): string {
   const used = new Set(taken);
   for (let n = 1; ; n++) if (!used.has(`camera-${n}`)) return `camera-${n}`;
 }
 
+/**
+ * A camera on `curveId` at constant speed looking at the origin, world up, 50° field of view,
+ * its view in the inset. The id is the next free `camera-n`.
+ */
 export function createCamera(
   curveId: string,
   fields: Partial<Omit<CameraSpec, 'curveId'>> = {},
