@@ -98,11 +98,13 @@ export const SCENE_LIMITS = {
   /** Tilt keys of one object: a roll curve needs a handful; 100 keeps a link small. */
   tiltKeys: 100,
   /**
-   * Equal arc-length steps of one frame-lab method. Laying the four methods along a
-   * 1,000-point Catmull-Rom at 1,024 steps each took ~25 ms in Node on this machine (sampling
-   * P, P', P'' dominates); the default is 128.
+   * Equal arc-length steps of one frame-lab method. The lab's data for four methods along a
+   * 1,000-point Catmull-Rom took 105-480 ms at 1,024 steps and 90-220 ms at 512 in Node on this
+   * machine at load 10-14 (npx tsx, three runs each; part of it is the fixed cost of checking
+   * 999 joints for curvature jumps): 512 keeps a lab edit near the 200 ms task budget. The
+   * examples use 96.
    */
-  frameLabSteps: 1024,
+  frameLabSteps: 512,
   /** Points averaged by a barycenter COI: each is one u(s) query per frame. */
   barycenterPoints: 32,
   /** Field of view of a camera, degrees (a pinhole camera between a long lens and a fisheye). */
