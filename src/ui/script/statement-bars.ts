@@ -98,7 +98,16 @@ export function mountStatementBars(container: HTMLElement, context: AppContext):
     if (scene.script !== previous.script || scene.timeline.frames !== previous.timeline.frames)
       render();
   });
-  const unselect = statementSelection.subscribe(() => render());
+  // A selection changes classes only: rebuilding would drop the bar being dragged.
+  const unselect = statementSelection.subscribe((selection) => {
+    for (const rect of svg.querySelectorAll('rect')) {
+      const selected = rect.getAttribute('data-statement') === String(selection.index);
+      rect.setAttribute(
+        'class',
+        selected ? 'statement-bar statement-bar--selected' : 'statement-bar',
+      );
+    }
+  });
   return {
     dispose() {
       unsubscribe();
