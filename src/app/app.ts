@@ -149,9 +149,9 @@ export async function startApp(
   // Large fits go to the heavy-work worker (started at the first such fit); the view redraws
   // when a result arrives.
   const fits = createFitTracker({ work: createHeavyWorkClient() });
-  // The first frame holds the grid, the axes and the curves only: in software WebGL each
-  // distinct shader program of a frame costs tens of milliseconds to compile (issue 9 §3). The
-  // beads, objects, trails, fit and orientation layers join right after it (addLaterLayers).
+  // In software WebGL each distinct shader program of a frame costs tens of milliseconds to
+  // compile (issue 9 §3): the curves' lines share the grid's program. The other layers are
+  // added by addLaterLayers, at present just before the first frame (see there).
   const curveLayer = createCurveLayer();
   viewport.addLayer(curveLayer);
   const beadLayer = createBeadLayer();
@@ -473,15 +473,13 @@ export async function startApp(
   // again first, so the first frame has the final size and the resize observer's first call
   // (which would reallocate the drawing buffer behind the first frame's draw) finds nothing to do.
   viewport.resize();
-  tick(performance.now());
-  // Once that frame is on screen (the next animation frame), the other layers; once they are
-  // drawn, the panels.
-  const afterNextFrame = (): Promise<void> =>
-    new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
-  await afterNextFrame();
+  // All layers are in the first frame for now: adding them in the frame after it (which cut the
+  // programs linked before the first frame from 12 to 4) left the GPU process compiling their
+  // shaders after the app said it was ready, and frames stalled for 0.5–2 s there (the CSP e2e
+  // test's "later frames drawn" failed); see the report of issue 9 §3.
   addLaterLayers();
-  sceneChanged = true;
-  await afterNextFrame();
+  tick(performance.now());
+  await new Promise((resolve) => setTimeout(resolve, 0));
   await mountPanels();
 
   return {
