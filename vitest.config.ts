@@ -38,6 +38,14 @@ export default defineConfig({
             'three/addons/utils/BufferGeometryUtils.js',
             'valibot',
             'fast-check',
+            // The Script panel's editor (tests/browser/ui/script).
+            '@codemirror/commands',
+            '@codemirror/language',
+            '@codemirror/lint',
+            '@codemirror/state',
+            '@codemirror/view',
+            '@lezer/highlight',
+            '@lezer/lr',
           ],
         },
         test: {
