@@ -30,15 +30,28 @@ function positionAt(target: Page, frame: number): Promise<number[]> {
   }, frame);
 }
 
+/** Types text into the editor: words as inserted text, newlines as Enter (see the report). */
+async function typeScript(text: string): Promise<void> {
+  const lines = text.split('\n');
+  for (let i = 0; i < lines.length; i++) {
+    if (lines[i] !== '') await page.keyboard.insertText(lines[i]!);
+    if (i < lines.length - 1) await page.keyboard.press('Enter');
+  }
+}
+
 const editorText = (): Promise<string> =>
   page.evaluate(() =>
-    (document.querySelector('.cm-content') as HTMLElement).innerText.replace(/\u00a0/g, ' '),
+    (
+      document
+        .querySelector('.script__editor')!
+        .shadowRoot!.querySelector('.cm-content') as HTMLElement
+    ).innerText.replace(/\u00a0/g, ' '),
   );
 
 describe('the motion script in the app', () => {
   it('a written script moves the object: it reaches the path’s end at frame 60 and stays', async () => {
     await page.locator('.cm-content').click();
-    await page.keyboard.type(
+    await typeScript(
       'actor Ball is object "Object 1"\nBall: follow curve 1 from 0 to 60 ease sine\n',
     );
     await expect
@@ -60,7 +73,7 @@ describe('the motion script in the app', () => {
 
   it('an error is marked with line:column and the scene keeps the last script that compiled', async () => {
     const good = (await sceneOf(page)).script!.source;
-    await page.keyboard.type('Ball: turn to (0, 90');
+    await typeScript('Ball: turn to (0, 90');
     await expect.poll(() => page.locator('.script__messages').textContent()).toMatch(/^3:\d+: /);
     await expect
       .poll(() => page.locator('.cm-lintRange-error, .cm-lintPoint-error').count())

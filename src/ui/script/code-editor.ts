@@ -4,8 +4,8 @@
  * error markers are CodeMirror lint diagnostics at the compiler's ranges, with its line:column
  * messages; undo is CodeMirror's history. Loaded with a dynamic import when the Script panel
  * opens (panel.ts), so the first frame does not wait for it. CodeMirror needs no eval (the page's
- * `script-src 'self'` holds); its styles go in through adoptedStyleSheets or a <style> element
- * (style-mod), which the page's `style-src` allows.
+ * `script-src 'self'` holds); it is mounted in a shadow root so that its styles are adopted
+ * constructed sheets, not <style> elements (the page's `style-src 'self'`).
  */
 import { defaultKeymap, history, historyKeymap } from '@codemirror/commands';
 import {
@@ -51,8 +51,14 @@ export function createCodeEditor(
   onChange: (text: string) => void,
   onCursor: (offset: number) => void,
 ): CodeEditor {
+  // In a shadow root CodeMirror's styles (style-mod) go in as a constructed sheet adopted by the
+  // root; on the document they would be a <style> element, which `style-src 'self'` refuses.
+  const shadow = parent.shadowRoot ?? parent.attachShadow({ mode: 'open' });
+  const mount = document.createElement('div');
+  shadow.replaceChildren(mount);
   const view = new EditorView({
-    parent,
+    root: shadow,
+    parent: mount,
     state: EditorState.create({
       doc: initial,
       extensions: [

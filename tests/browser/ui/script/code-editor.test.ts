@@ -18,7 +18,12 @@ describe('the script editor', () => {
     const source = 'actor Ball is object "Object 1"\nBall: follow curve 1 frm 0 to 60\n';
     const host = document.createElement('div');
     document.body.append(host);
-    const editor = createCodeEditor(host, source, () => undefined, () => undefined);
+    const editor = createCodeEditor(
+      host,
+      source,
+      () => undefined,
+      () => undefined,
+    );
     const result = compileScript(source, createScene());
     expect(result.ok).toBe(false);
     const errors = result.diagnostics.filter((d) => d.severity === 'error');
@@ -26,7 +31,7 @@ describe('the script editor', () => {
     editor.showDiagnostics(errors);
     forceLinting(editor.view);
     await new Promise((resolve) => requestAnimationFrame(resolve));
-    const marked = host.querySelector('.cm-lintRange-error');
+    const marked = host.shadowRoot!.querySelector('.cm-lintRange-error');
     expect(marked).not.toBeNull();
     const from = editor.view.posAtDOM(marked!, 0);
     expect(from).toBe(errors[0]!.from);
