@@ -38,7 +38,6 @@ import {
 import { setTimeline, setView } from '../sim/edits';
 import { mountTimelineBar } from '../ui/timeline-bar';
 import { mountToolbar } from '../ui/toolbar';
-import { attachCaptureSurface } from './capture-surface';
 import { attachEditor } from './editor';
 import { attachKeyboard } from './keyboard';
 import { Playback } from './playback';
@@ -159,12 +158,16 @@ export async function startApp(
   const frameLabLayer = createFrameLabLayer();
   const cameraLayer = createCameraLayer();
   const addLaterLayers = (): void => {
-    // Captured motion and the surface (issue 11): their layers and the presses their panels ask for.
-    attachCaptureSurface(viewport, store, (message, kind) =>
-      kind === 'error' ? notices.error(message) : notices.info(message),
+    // Captured motion and the surface (issue 11): their layers and the presses their panels ask
+    // for, from their own chunk (the surface parser and the capture layer are not needed for the
+    // first frame; the first script stays within its size budget).
+    void import('./capture-surface').then(({ attachCaptureSurface }) =>
+      attachCaptureSurface(viewport, store, (message, kind) =>
+        kind === 'error' ? notices.error(message) : notices.info(message),
+      ),
     );
     const layers: SceneLayer[] = [beadLayer, objectLayer];
-    // Other engineers' layers: one failing to build must not take the editor down.
+    // A layer that fails to build must not take the editor down with it.
     for (const create of [createTrailLayer, () => createFitLayer(fits), createOrientationLayer]) {
       try {
         layers.push(create());
@@ -214,6 +217,7 @@ export async function startApp(
     getSelection: () => ({ ...editor.selection }),
     onSelection: (listener) => editor.subscribe(listener),
     notify,
+    fits,
   };
 
   // Camera and current frame belong in the link but are not edits: they are written with

@@ -3,6 +3,7 @@
  * through the store (so every edit is undoable and ends up in the link), and follow the shared
  * current frame (the vertical cursor of all plots and the 3D timeline).
  */
+import type { FitTracker } from '../sim/fitting/fit-tracker';
 import type { SceneStore } from '../sim/store';
 
 export interface AppContext {
@@ -19,6 +20,11 @@ export interface AppContext {
   notify(message: string, kind?: 'info' | 'error'): void;
   /** The 3D view's rotate gizmo for orientation keys; absent where there is no view (tests, embeds). */
   readonly orientationGizmo?: OrientationGizmoControl;
+  /**
+   * Where the scene's fit is computed (large fits in the heavy-work worker, with progress); absent
+   * in tests and embeds without it, where panels fit on the calling thread.
+   */
+  readonly fits?: FitTracker;
 }
 
 /** One orientation key of one object, named by the object's id and the key's frame. */

@@ -230,14 +230,21 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
     solverSelect.value = spec?.solver ?? EMPTY_FIT.solver;
     const samples = spec?.samples ?? [];
     let fit: BSplineFit | null = null;
+    let progress: number | null = null;
     if (spec && samples.length > 0) {
       try {
-        fit = fitOf(spec);
+        const state = context.fits?.stateOf(spec);
+        if (state?.kind === 'computing') progress = state.progress;
+        else fit = state?.kind === 'ready' ? state.fit : fitOf(spec);
       } catch (error) {
         message.textContent = `The samples cannot be fitted: ${String(error)}`;
       }
     }
     renderMessage(spec, fit);
+    if (progress !== null) {
+      // A large fit runs in the worker; the view keeps rendering and this says how far it is.
+      message.textContent = `Computing the fit… ${Math.round(progress * 100)} %`;
+    }
     renderTable(samples, fit);
     renderPlots(samples, fit);
     renderWiggle(spec, fit);
@@ -410,6 +417,7 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
   const unsubscribeStore = store.subscribe((scene, previous) => {
     if (scene.fit !== previous.fit || scene.timeline !== previous.timeline) draw.schedule();
   });
+  const unsubscribeFits = context.fits?.subscribe(() => draw.schedule()) ?? (() => {});
   const unsubscribeFrame = context.onFrame((frame) => {
     componentsPlot.setCursor(frame);
     residualPlot.setCursor(frame);
@@ -420,6 +428,7 @@ export function mountFittingPanel(container: HTMLElement, context: AppContext): 
     dispose() {
       draw.cancel();
       unsubscribeStore();
+      unsubscribeFits();
       unsubscribeFrame();
       componentsPlot.dispose();
       residualPlot.dispose();

@@ -10,6 +10,7 @@ import type { AppContext, Panel } from '../../../../src/ui/context';
 import { mountFittingPanel } from '../../../../src/ui/fitting/panel';
 import { deviationBetweenSamples, wiggleTable } from '../../../../src/sim/fitting/edits';
 import { createFitLayer } from '../../../../src/scene/fitting/fit-layer';
+import type { FitState } from '../../../../src/sim/fitting/fit-tracker';
 
 let mounted: { panel: Panel; root: HTMLElement }[] = [];
 afterEach(() => {
@@ -216,5 +217,58 @@ describe('the fit layer', () => {
     expect(state.curve).toEqual([]);
     expect(state.marker).toBeNull();
     layer.dispose();
+  });
+});
+
+describe('a fit computed in the worker (context.fits)', () => {
+  it('shows "Computing the fit… 40 %" while the tracker computes, then the fit when it reports', async () => {
+    const spec: FitSpec = {
+      samples: LECTURE_FIT_SAMPLES.map(({ t, p }) => ({ t, p })),
+      order: 4,
+      controlPoints: 5,
+      solver: 'qr',
+    };
+    const curve = createCurveSpec({
+      points: [
+        [0, 0, 0],
+        [1, 0, 0],
+      ],
+    });
+    const store = new SceneStore(createScene({ curves: [curve], fit: spec }));
+    const listeners: ((state: FitState) => void)[] = [];
+    let computing = true;
+    const fits = {
+      jobsStarted: 1,
+      stateOf: (s: FitSpec | null) =>
+        s === null
+          ? ({ kind: 'none' } as const)
+          : computing
+            ? ({ kind: 'computing', spec: s, progress: 0.4 } as const)
+            : ({ kind: 'ready', spec: s, fit: fitBSpline(s.samples, s) } as const),
+      subscribe: (listener: (state: FitState) => void) => {
+        listeners.push(listener);
+        return () => {};
+      },
+      dispose: () => {},
+    };
+    const context: AppContext = {
+      store,
+      getFrame: () => 0,
+      setFrame: () => {},
+      onFrame: () => () => {},
+      getSelection: () => ({ curveId: curve.id, objectId: null, pointIndex: null }),
+      onSelection: () => () => {},
+      notify: () => {},
+      fits,
+    };
+    const root = document.createElement('div');
+    document.body.append(root);
+    const panel = mountFittingPanel(root, context);
+    mounted.push({ panel, root });
+    expect(root.textContent).toContain('Computing the fit… 40 %');
+    computing = false;
+    listeners.forEach((listener) => listener(fits.stateOf(spec)));
+    await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+    expect(root.textContent).not.toContain('Computing the fit');
   });
 });
