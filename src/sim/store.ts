@@ -54,9 +54,20 @@ export const HISTORY_LIMIT = 200;
 export const HISTORY_BYTE_LIMIT = 32 * 1024 * 1024;
 
 /** The shareable parts of a scene: a part equal by identity in two entries is held once. */
+/**
+ * The parts of a scene that history entries share by identity: every item of a list field
+ * (curves, objects, cameras) and every object field (timeline, view, fit, script, keyframes,
+ * capture, surface, … — whatever the scene model grows, so a new topic's size is never left out).
+ */
 function partsOf(scene: Scene): readonly object[] {
-  const parts: object[] = [...scene.curves, ...scene.objects, scene.timeline, scene.view];
-  if (scene.fit !== null) parts.push(scene.fit);
+  const parts: object[] = [];
+  for (const value of Object.values(scene) as unknown[]) {
+    if (Array.isArray(value)) {
+      for (const item of value as unknown[]) {
+        if (typeof item === 'object' && item !== null) parts.push(item);
+      }
+    } else if (typeof value === 'object' && value !== null) parts.push(value);
+  }
   return parts;
 }
 

@@ -191,6 +191,15 @@ describe('SceneStore: history limits', () => {
     expect(store.historyBytes).toBeLessThan(one + 2000);
   });
 
+  it('counts the parts of every topic, not only curves and objects (a 20,000-character script)', () => {
+    const source = `# ${'x'.repeat(20_000)}`;
+    const store = new SceneStore(base);
+    const before = store.historyBytes;
+    store.commit({ ...base, script: { source } } as Scene);
+    store.commit(titled(store.scene, 'after the script'));
+    expect(store.historyBytes - before).toBeGreaterThan(20_000);
+  });
+
   it('one step larger than the byte limit is still kept (undo works once)', () => {
     const store = new SceneStore(base, { historyByteLimit: 10 });
     store.commit(withPoints(base, 1000, 1));
