@@ -23,10 +23,10 @@ import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Browser, Page } from 'playwright';
-import { encodeScene } from '../src/sim/codec';
+import { encodeScene } from '../src/sim/sharing/codec';
 import { createCurveSpec, createObject, createScene, defaultScene } from '../src/sim/default-scene';
 import type { Scene } from '../src/sim/scene';
-import { buildHash } from '../src/sim/link';
+import { buildHash } from '../src/sim/sharing/link';
 import {
   firstDrawFrameOf,
   labStats as stats,

@@ -6,7 +6,7 @@
  */
 import type { Vec3 } from '../core/vector';
 import { defaultScene, type SampleScene } from '../sim/default-scene';
-import { buildHash, parseHash } from '../sim/link';
+import { buildHash, parseHash } from '../sim/sharing/link';
 import { SCENE_LIMITS } from '../sim/schema';
 import type { Scene } from '../sim/scene';
 import { SceneStore } from '../sim/store';

@@ -1,16 +1,16 @@
 /**
- * The scene in the link. The URL's hash holds the encoded scene (sim/codec.ts: JSON, deflate-raw,
- * base64url; sim/link.ts: `#s=…&embed=1`), rewritten ~300 ms after the last edit with
- * `history.replaceState` (no history entry per drag). Opening a link restores the exact scene; a
- * link that does not decode shows a banner saying what was wrong and opens the last good scene
- * (sim/persistence.ts, kept in localStorage as the user works) or the default one. A link pasted
- * into the address bar (hashchange) opens as an undoable step, except in embed mode, where the
- * host page drives the hash and a change replaces the scene without a history entry.
+ * The scene in the link. The URL's hash holds the encoded scene (sim/sharing/codec.ts: JSON,
+ * deflate-raw, base64url; sim/sharing/link.ts: `#s=…&embed=1`), rewritten ~300 ms after the last
+ * edit with `history.replaceState` (no history entry per drag). Opening a link restores the exact
+ * scene; a link that does not decode shows a banner saying what was wrong and opens the last good
+ * scene (sim/sharing/persistence.ts, kept in localStorage as the user works) or the default one. A
+ * link pasted into the address bar (hashchange) opens as an undoable step, except in embed mode,
+ * where the host page drives the hash and a change replaces the scene without a history entry.
  */
-import { decodeScene, encodeScene, InvalidSceneError } from '../sim/codec';
+import { decodeScene, encodeScene, InvalidSceneError } from '../sim/sharing/codec';
 import { defaultScene } from '../sim/default-scene';
-import { buildEmbedCode, buildHash, parseHash } from '../sim/link';
-import { loadLastGoodScene, saveLastGoodScene } from '../sim/persistence';
+import { buildEmbedCode, buildHash, parseHash } from '../sim/sharing/link';
+import { loadLastGoodScene, saveLastGoodScene } from '../sim/sharing/persistence';
 import type { Scene } from '../sim/scene';
 import type { SceneStore } from '../sim/store';
 import { button, element } from '../ui/dom';

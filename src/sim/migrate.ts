@@ -10,7 +10,7 @@
  * A scene of a newer version than this Motion Lab knows is refused with 'newer-version' and a
  * message saying so, never guessed at.
  */
-import { expand, VERSION_1_TEMPLATE, type CompactTemplate } from './compact';
+import { expand, VERSION_1_TEMPLATE, type CompactTemplate } from './sharing/compact';
 import { SCENE_VERSION } from './scene';
 import { sceneError, type SceneError, type SceneResult } from './scene-error';
 import { precheckCounts, validateScene } from './schema';

@@ -16,7 +16,7 @@
  * characters of scene text in all, where a part shared by several entries (a curve or an object
  * left unchanged by an edit, the same value by identity) counts once. The oldest steps go first.
  */
-import { toJsonText } from './json-text';
+import { toJsonText } from './sharing/json-text';
 import type { Scene } from './scene';
 import { createSceneValidator } from './schema';
 

@@ -4,9 +4,9 @@
 // embed, a hash change replaces the scene without an undo step.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright';
-import { encodeScene, encodeText } from '../../src/sim/codec';
+import { encodeScene, encodeText } from '../../src/sim/sharing/codec';
 import { createCurveSpec, createScene, defaultScene } from '../../src/sim/default-scene';
-import { buildHash } from '../../src/sim/link';
+import { buildHash } from '../../src/sim/sharing/link';
 import { launch, openApp, uncaughtErrors, type LabWindow } from './browser';
 
 let browser: Browser;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { VERSION_1_TEMPLATE, type CompactTemplate } from '../../src/sim/compact';
+import { VERSION_1_TEMPLATE, type CompactTemplate } from '../../src/sim/sharing/compact';
 import { defaultScene } from '../../src/sim/default-scene';
 import {
   migrateScene,

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { defaultScene } from '../../src/sim/default-scene';
-import { toJsonText } from '../../src/sim/json-text';
+import { toJsonText } from '../../src/sim/sharing/json-text';
 import type { Scene } from '../../src/sim/scene';
 import { HISTORY_BYTE_LIMIT, HISTORY_LIMIT, SceneStore } from '../../src/sim/store';
 

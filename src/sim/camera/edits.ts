@@ -2,7 +2,7 @@
  * Camera edits as pure Scene → Scene functions (same value back when nothing changes). One view
  * is shown at a time: showing a camera's view turns the others' off.
  */
-import { deepEqual } from '../compact';
+import { deepEqual } from '../sharing/compact';
 import { SCENE_LIMITS } from '../limits';
 import type { CameraSpec, Scene } from '../scene';
 

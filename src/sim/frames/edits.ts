@@ -11,7 +11,7 @@ import type {
   Scene,
   TiltKey,
 } from '../scene';
-import { deepEqual } from '../compact';
+import { deepEqual } from '../sharing/compact';
 
 /** The options a new frame mode starts with: world up, no tilt, physical inward bank ≤ 60°. */
 export const DEFAULT_FRAME_SPEC: FrameSpec = {

@@ -19,7 +19,7 @@ import {
   withCapture,
 } from '../../sim/capture/edits';
 import { DEFAULT_CAPTURE } from '../../sim/capture/edits';
-import { sceneToJsonText } from '../../sim/codec';
+import { sceneToJsonText } from '../../sim/sharing/codec';
 import type { AppContext, Panel } from '../context';
 import { button, element, fillTable, PANEL_BUTTON, select } from '../dom';
 import { createNumberField, type NumberField } from '../fields/number-field';

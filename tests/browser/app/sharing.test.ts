@@ -2,9 +2,9 @@
 // never disagrees with the screen.
 import { afterEach, describe, expect, it } from 'vitest';
 import { startSharing, type Sharing } from '../../../src/app/sharing';
-import { decodeScene } from '../../../src/sim/codec';
+import { decodeScene } from '../../../src/sim/sharing/codec';
 import { defaultScene } from '../../../src/sim/default-scene';
-import { parseHash } from '../../../src/sim/link';
+import { parseHash } from '../../../src/sim/sharing/link';
 import { SceneStore } from '../../../src/sim/store';
 import { createNotices } from '../../../src/ui/notices';
 

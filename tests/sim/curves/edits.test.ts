@@ -8,7 +8,7 @@ import type { Scene } from '../../../src/sim/scene';
 import { catmullRomTangents } from '../../../src/core/curves/catmull-rom';
 import type { Vec3 } from '../../../src/core/vector';
 import { curveOf } from '../../../src/sim/build-curve';
-import { decodeScene, encodeScene } from '../../../src/sim/codec';
+import { decodeScene, encodeScene } from '../../../src/sim/sharing/codec';
 import {
   activeCurveId,
   addCurve,

@@ -4,7 +4,7 @@ import { facingRotation } from '../../../src/core/rotation/facing-rotation';
 import { rotateVector } from '../../../src/core/rotation/rotate-vector';
 import type { Vec3 } from '../../../src/core/vector';
 import { parametrizationOf } from '../../../src/sim/build-curve';
-import { decodeScene, encodeScene } from '../../../src/sim/codec';
+import { decodeScene, encodeScene } from '../../../src/sim/sharing/codec';
 import {
   createCurveSpec,
   createObject,

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { decodeScene, encodeScene } from '../../../src/sim/codec';
+import { decodeScene, encodeScene } from '../../../src/sim/sharing/codec';
 import { sampleScenes } from '../../../src/sim/default-scene';
 import { evaluateCameras } from '../../../src/sim/camera/evaluate';
 import { evaluateScene } from '../../../src/sim/evaluate';

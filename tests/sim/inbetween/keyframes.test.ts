@@ -5,7 +5,7 @@ import {
   resamplePair,
   createReevesNetwork,
 } from '../../../src/core/inbetween';
-import { decodeScene, encodeScene } from '../../../src/sim/codec';
+import { decodeScene, encodeScene } from '../../../src/sim/sharing/codec';
 import { createScene, defaultScene, sampleScenes } from '../../../src/sim/default-scene';
 import {
   addKeyPoint,

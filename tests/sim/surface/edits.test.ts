@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { decodeScene, encodeScene } from '../../../src/sim/codec';
+import { decodeScene, encodeScene } from '../../../src/sim/sharing/codec';
 import { defaultScene } from '../../../src/sim/default-scene';
 import { evaluateScene } from '../../../src/sim/evaluate';
 import { validateScene } from '../../../src/sim/schema';

@@ -20,13 +20,13 @@ import { decodeBase64Url, encodeBase64Url } from './base64url';
 import { compact } from './compact';
 import { crc32 } from './crc32';
 import { checkJsonShape, toJsonText, type JsonShapeProblem } from './json-text';
-import { SCENE_LIMITS } from './limits';
-import { readScene, VERSION_FORMATS } from './migrate';
-import { SCENE_VERSION, type Scene } from './scene';
-import { sceneError, type SceneError, type SceneResult } from './scene-error';
-import { validateScene } from './schema';
+import { SCENE_LIMITS } from '../limits';
+import { readScene, VERSION_FORMATS } from '../migrate';
+import { SCENE_VERSION, type Scene } from '../scene';
+import { sceneError, type SceneError, type SceneResult } from '../scene-error';
+import { validateScene } from '../schema';
 
-export type { SceneError, SceneErrorCode } from './scene-error';
+export type { SceneError, SceneErrorCode } from '../scene-error';
 export type DecodeResult = SceneResult;
 
 /** The only link format so far. */

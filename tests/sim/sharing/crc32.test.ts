@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { crc32 } from '../../src/sim/crc32';
+import { crc32 } from '../../../src/sim/sharing/crc32';
 
 const bytes = (text: string) => new TextEncoder().encode(text);
 

@@ -2,10 +2,10 @@
 // and the benchmark (bench/fuzz.ts, 100,000): valid links of the sample scenes and random valid
 // scenes, hostile scene texts behind a correct frame and checksum, and a deterministic mutator.
 import fc from 'fast-check';
-import { decodeBase64Url, encodeBase64Url } from '../../src/sim/base64url';
-import { encodeScene, encodeText } from '../../src/sim/codec';
-import { defaultScene, sampleScenes } from '../../src/sim/default-scene';
-import { sceneArbitrary } from './scene-arbitrary';
+import { decodeBase64Url, encodeBase64Url } from '../../../src/sim/sharing/base64url';
+import { encodeScene, encodeText } from '../../../src/sim/sharing/codec';
+import { defaultScene, sampleScenes } from '../../../src/sim/default-scene';
+import { sceneArbitrary } from '../scene-arbitrary';
 
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 const ODD_CHARACTERS = ['%', '=', '+', '/', ' ', '#', '&', '\u0000', 'é', '😀', '\ud800'];

@@ -5,14 +5,14 @@
  * a link (migrate.ts `readScene`), so a corrupted or hand-edited store cannot break the page: it
  * falls back to the default scene with a message.
  */
-import { defaultScene } from './default-scene';
+import { defaultScene } from '../default-scene';
 import { shapeRefusal } from './codec';
 import { checkJsonShape, toJsonText } from './json-text';
-import { SCENE_LIMITS } from './limits';
-import { readScene } from './migrate';
-import type { Scene } from './scene';
-import type { SceneError } from './scene-error';
-import { validateScene } from './schema';
+import { SCENE_LIMITS } from '../limits';
+import { readScene } from '../migrate';
+import type { Scene } from '../scene';
+import type { SceneError } from '../scene-error';
+import { validateScene } from '../schema';
 
 /** The part of the Web Storage interface used here. */
 export type SceneStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;

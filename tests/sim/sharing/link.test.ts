@@ -5,7 +5,7 @@ import {
   embedUrl,
   escapeAttribute,
   parseHash,
-} from '../../src/sim/link';
+} from '../../../src/sim/sharing/link';
 
 describe('parseHash', () => {
   it('reads the scene, the embed flag and the frame', () => {

@@ -8,7 +8,7 @@
 // to four times, until one run is fast) and its fastest run counts. The maximum of those is what
 // is asserted and printed.
 import { describe, expect, it } from 'vitest';
-import { decodeScene, sceneToJsonText } from '../../src/sim/codec';
+import { decodeScene, sceneToJsonText } from '../../../src/sim/sharing/codec';
 import { fuzzLinks, generator, isCaughtException, mutate } from './link-mutations';
 
 const MUTATIONS = 10_000;

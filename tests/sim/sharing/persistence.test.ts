@@ -1,14 +1,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { defaultScene, sampleScenes } from '../../src/sim/default-scene';
+import { defaultScene, sampleScenes } from '../../../src/sim/default-scene';
 import {
   clearLastGoodScene,
   LAST_GOOD_SCENE_KEY,
   loadLastGoodScene,
   saveLastGoodScene,
   type SceneStorage,
-} from '../../src/sim/persistence';
-import { sceneArbitrary } from './scene-arbitrary';
+} from '../../../src/sim/sharing/persistence';
+import { sceneArbitrary } from '../scene-arbitrary';
 
 /** A Storage backed by a Map, as localStorage behaves. */
 function memoryStorage(initial: Record<string, string> = {}): SceneStorage & {

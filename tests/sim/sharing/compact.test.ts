@@ -1,13 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { compact, deepEqual, expand, VERSION_1_TEMPLATE } from '../../src/sim/compact';
+import { compact, deepEqual, expand, VERSION_1_TEMPLATE } from '../../../src/sim/sharing/compact';
 import {
   createCurveSpec,
   createObject,
   createScene,
   defaultScene,
-} from '../../src/sim/default-scene';
-import { sceneArbitrary } from './scene-arbitrary';
+} from '../../../src/sim/default-scene';
+import { sceneArbitrary } from '../scene-arbitrary';
 
 describe('compact / expand', () => {
   it('leaves out every default field of the default scene', () => {

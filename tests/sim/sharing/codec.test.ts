@@ -8,13 +8,13 @@ import {
   MAX_LINK_CHARACTERS,
   MAX_SCENE_BYTES,
   sceneToJsonText,
-} from '../../src/sim/codec';
-import { decodeBase64Url, encodeBase64Url } from '../../src/sim/base64url';
-import { toJsonText } from '../../src/sim/json-text';
-import { defaultScene, sampleScenes } from '../../src/sim/default-scene';
-import type { Scene } from '../../src/sim/scene';
-import type { SceneErrorCode } from '../../src/sim/scene-error';
-import { sceneArbitrary } from './scene-arbitrary';
+} from '../../../src/sim/sharing/codec';
+import { decodeBase64Url, encodeBase64Url } from '../../../src/sim/sharing/base64url';
+import { toJsonText } from '../../../src/sim/sharing/json-text';
+import { defaultScene, sampleScenes } from '../../../src/sim/default-scene';
+import type { Scene } from '../../../src/sim/scene';
+import type { SceneErrorCode } from '../../../src/sim/scene-error';
+import { sceneArbitrary } from '../scene-arbitrary';
 
 const twentyPointScene = (): Scene => sampleScenes.find((s) => s.id === 'twenty-points')!.scene;
 

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { decodeBase64Url, encodeBase64Url } from '../../src/sim/base64url';
+import { decodeBase64Url, encodeBase64Url } from '../../../src/sim/sharing/base64url';
 
 describe('base64url', () => {
   it('matches the RFC 4648 test vectors (URL alphabet, no padding)', () => {

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { checkJsonShape, nestsDeeperThan, toJsonText } from '../../src/sim/json-text';
+import { checkJsonShape, nestsDeeperThan, toJsonText } from '../../../src/sim/sharing/json-text';
 
 describe('toJsonText', () => {
   it('writes what JSON.stringify writes, except −0', () => {
