@@ -3,7 +3,9 @@
  * MESH_SIZE × MESH_SIZE grid of its exact heights, with its exact normals from the gradient),
  * contour lines (sim/surface/contours.ts, lifted a hair above the mesh so they are not hidden in
  * it), A and B as spheres, and each shown path (plane cut, valley, greedy, geodesic) as a line
- * in its colour. Geometry is rebuilt only when `scene.surface` changes. `pick` turns a pointer
+ * in its colour. Geometry is rebuilt only when `scene.surface` changes, and once more when its
+ * paths arrive from the heavy-work worker (sim/surface/paths-tracker.ts; until then the mesh,
+ * contours, A and B are drawn without paths). `pick` turns a pointer
  * ray into the (x, z) of the mesh point under it, for picking A and B with a click.
  */
 import {
@@ -31,8 +33,11 @@ import {
   SURFACE_PATH_COLORS,
   SURFACE_PATH_KINDS,
   surfaceOf,
-  surfacePathsOf,
 } from '../../sim/surface/edits';
+import {
+  sharedSurfacePathsTracker,
+  type SurfacePathsTracker,
+} from '../../sim/surface/paths-tracker';
 import type { LayerContext, SceneLayer } from '../layer';
 import { screenUnit } from '../screen-scale';
 
@@ -105,7 +110,9 @@ function meshGeometry(surface: HeightField): BufferGeometry {
   return geometry;
 }
 
-export function createSurfaceLayer(): SurfaceLayer {
+export function createSurfaceLayer(
+  tracker: SurfacePathsTracker = sharedSurfacePathsTracker(),
+): SurfaceLayer {
   const object = new Group();
   object.name = 'surface';
   const meshMaterial = new MeshLambertMaterial({ color: SURFACE_COLOR, side: DoubleSide });
@@ -168,9 +175,10 @@ export function createSurfaceLayer(): SurfaceLayer {
     const b: Vec3 = [spec.b[0], field.height(spec.b[0], spec.b[1]), spec.b[1]];
     markerA.position.set(a[0], a[1], a[2]);
     markerB.position.set(b[0], b[1], b[2]);
-    const outcome = surfacePathsOf(spec);
+    const state = tracker.stateOf(spec);
+    const outcome = state.kind === 'ready' ? state.outcome : null;
     const drawnPaths: Partial<Record<SurfacePathKind, readonly Vec3[]>> = {};
-    if (outcome.ok) {
+    if (outcome?.ok) {
       for (const kind of SURFACE_PATH_KINDS) {
         if (!spec.paths.includes(kind)) continue;
         const path = pathOf(outcome.paths, kind);
@@ -194,6 +202,11 @@ export function createSurfaceLayer(): SurfaceLayer {
     };
   }
 
+  // A finished job for the surface on show: draw its paths.
+  const unTracker = tracker.subscribe((state) => {
+    if (state.kind === 'ready' && shown !== undefined && state.spec === shown) rebuild(shown);
+  });
+
   return {
     object,
     update(scene: Scene, _frame: number, _context: LayerContext) {
@@ -214,6 +227,7 @@ export function createSurfaceLayer(): SurfaceLayer {
     },
     state: () => drawn,
     dispose() {
+      unTracker();
       clearPaths();
       mesh.geometry.dispose();
       meshMaterial.dispose();

@@ -6,10 +6,8 @@
  */
 import {
   createSurface,
-  surfacePaths,
   TWO_HILLS,
   type HeightField,
-  type SurfacePaths,
   type SurfaceResult,
   type SurfaceSpec,
 } from '../../core/surface';
@@ -17,6 +15,7 @@ import { DEFAULT_BOUNDS, insideBounds } from '../../core/surface/height-field';
 import { addPathCurve, type PathCurveResult } from '../capture/path-curve';
 import { SCENE_LIMITS } from '../limits';
 import { DEFAULT_SURFACE, withSurface } from './defaults';
+import { computeSurfacePathsData, type SurfacePathsData } from './paths-data';
 
 export { DEFAULT_SURFACE, withSurface } from './defaults';
 import { memoPerValue } from '../memo';
@@ -87,14 +86,16 @@ export function togglePath(scene: Scene, kind: SurfacePathKind, shown: boolean):
 export const surfaceOf = memoPerValue((spec: SurfaceSpec): SurfaceResult => createSurface(spec));
 
 export type SurfacePathsOutcome =
-  | { readonly ok: true; readonly surface: HeightField; readonly paths: SurfacePaths }
+  | { readonly ok: true; readonly surface: HeightField; readonly paths: SurfacePathsData }
   | { readonly ok: false; readonly message: string };
 
 /**
- * The four paths between A and B, or why there are none (the formula does not parse, a height
- * is not finite). Cached per surface value, shared by the panel and the 3D layer. Computed on
- * the calling thread (0.3–0.5 s for two hills on a loaded 2-core machine, see limits.ts
- * surfaceGrid); a heavy-work worker job for it is not written yet.
+ * The four paths between A and B (plain data, paths-data.ts), or why there are none (the formula
+ * does not parse, a height is not finite). Cached per surface value, shared by the panel and the
+ * 3D layer. `computeSurfacePaths` and `surfacePathsOf` compute on the calling thread (0.3–0.5 s
+ * for two hills on a loaded 2-core machine, see limits.ts surfaceGrid); the app reads the paths
+ * through paths-tracker.ts, which computes them in the heavy-work worker and stores the finished
+ * result here (`storeSurfacePaths`).
  */
 const pathsCache = new WeakMap<SurfaceSceneSpec, SurfacePathsOutcome>();
 
@@ -102,9 +103,12 @@ export function computeSurfacePaths(spec: SurfaceSceneSpec): SurfacePathsOutcome
   const surface = surfaceOf(spec.surface);
   if (!surface.ok) return { ok: false, message: surface.error.message };
   try {
-    const paths = surfacePaths(surface.surface, spec.a, spec.b, {
-      grid: SCENE_LIMITS.surfaceGrid,
-    });
+    const paths = computeSurfacePathsData(
+      surface.surface,
+      spec.a,
+      spec.b,
+      SCENE_LIMITS.surfaceGrid,
+    );
     return { ok: true, surface: surface.surface, paths };
   } catch (error) {
     return { ok: false, message: error instanceof Error ? error.message : String(error) };
@@ -114,6 +118,11 @@ export function computeSurfacePaths(spec: SurfaceSceneSpec): SurfacePathsOutcome
 /** The cached paths of `spec`, or null when they have not been computed yet. */
 export const cachedSurfacePaths = (spec: SurfaceSceneSpec): SurfacePathsOutcome | null =>
   pathsCache.get(spec) ?? null;
+
+/** Keeps `outcome` as the paths of `spec` (a finished worker job, paths-tracker.ts). */
+export function storeSurfacePaths(spec: SurfaceSceneSpec, outcome: SurfacePathsOutcome): void {
+  pathsCache.set(spec, outcome);
+}
 
 /** The paths of `spec`, computed here (on the calling thread) when not cached. */
 export function surfacePathsOf(spec: SurfaceSceneSpec): SurfacePathsOutcome {
@@ -126,7 +135,7 @@ export function surfacePathsOf(spec: SurfaceSceneSpec): SurfacePathsOutcome {
 
 /** The points and length of one path, or its failure message. */
 export function pathOf(
-  paths: SurfacePaths,
+  paths: SurfacePathsData,
   kind: SurfacePathKind,
 ):
   | { readonly points: readonly (readonly [number, number, number])[]; readonly length: number }

@@ -11,8 +11,14 @@
  * resolves `{ ok: false, reason: 'cancelled' }`).
  */
 import type { BSplineFit, TimedSample } from '../../core/fitting/bspline-fit';
-import type { CurveSpec } from '../scene';
-import type { CurveWork, FitJobOptions, WorkRequest, WorkResponse } from './protocol';
+import type { CurveSpec, SurfaceSceneSpec } from '../scene';
+import type {
+  CurveWork,
+  FitJobOptions,
+  SurfacePathsWork,
+  WorkRequest,
+  WorkResponse,
+} from './protocol';
 
 export type WorkOutcome<T> =
   | { readonly ok: true; readonly value: T }
@@ -44,6 +50,18 @@ export interface HeavyWorkClient {
   dispose(): void;
 }
 
+/**
+ * The 'surfacePaths' job, apart from HeavyWorkClient so that stand-ins written for the fit and
+ * curve jobs stay complete; createHeavyWorkClient gives both.
+ */
+export interface SurfacePathsWorkClient {
+  /** The surface's four paths between A and B, as plain data (protocol.ts SurfacePathsWork). */
+  surfacePaths(
+    spec: SurfaceSceneSpec,
+    onProgress?: (fraction: number) => void,
+  ): WorkJob<SurfacePathsWork>;
+}
+
 /** The app's worker. Vite recognises this exact form and builds the worker as its own file. */
 export const startHeavyWorker = (): Worker =>
   new Worker(new URL('./heavy.worker.ts', import.meta.url), { type: 'module', name: 'heavy-work' });
@@ -58,7 +76,7 @@ interface Pending {
 
 export function createHeavyWorkClient(
   startWorker: () => Worker = startHeavyWorker,
-): HeavyWorkClient {
+): HeavyWorkClient & SurfacePathsWorkClient {
   let worker: Worker | null = null;
   let workersStarted = 0;
   let nextId = 1;
@@ -155,6 +173,8 @@ export function createHeavyWorkClient(
       start<BSplineFit>({ kind: 'fit', samples, options }, onProgress),
     curve: (spec, lineSamples, onProgress) =>
       start<CurveWork>({ kind: 'curve', spec, lineSamples }, onProgress),
+    surfacePaths: (spec, onProgress) =>
+      start<SurfacePathsWork>({ kind: 'surfacePaths', spec }, onProgress),
     get pending() {
       return queue.length + (running === null ? 0 : 1);
     },

@@ -4,7 +4,7 @@
  * `new Worker(new URL('./heavy.worker.ts', import.meta.url), { type: 'module' })`, which Vite
  * builds into its own file (allowed by the page's CSP, worker-src 'self').
  */
-import { runCurve, runFit } from './jobs';
+import { runCurve, runFit, runSurfacePaths } from './jobs';
 import type { WorkRequest, WorkResponse } from './protocol';
 
 interface WorkerScope {
@@ -29,6 +29,9 @@ scope.onmessage = (event) => {
   try {
     if (request.kind === 'fit') {
       const value = runFit(request.samples, request.options, progress);
+      scope.postMessage({ id: request.id, type: 'done', value });
+    } else if (request.kind === 'surfacePaths') {
+      const value = runSurfacePaths(request.spec, progress);
       scope.postMessage({ id: request.id, type: 'done', value });
     } else {
       const value = runCurve(request.spec, request.lineSamples, progress);

@@ -5,9 +5,12 @@
  */
 import { fitBSpline, type BSplineFit, type TimedSample } from '../../core/fitting/bspline-fit';
 import { parameter, arcLength } from '../../core/units';
+import { createSurface } from '../../core/surface';
 import { curveOf, parametrizationOf } from '../build-curve';
-import type { CurveSpec } from '../scene';
-import type { CurveWork, FitJobOptions } from './protocol';
+import { SCENE_LIMITS } from '../limits';
+import type { CurveSpec, SurfaceSceneSpec } from '../scene';
+import { computeSurfacePathsData } from '../surface/paths-data';
+import type { CurveWork, FitJobOptions, SurfacePathsWork } from './protocol';
 
 export type Progress = (fraction: number) => void;
 
@@ -52,4 +55,26 @@ export function runCurve(spec: CurveSpec, lineSamples: number, onProgress: Progr
     linePositions,
     parametersAtEqualArcLength,
   };
+}
+
+/**
+ * The surface's four paths between A and B (the same computation as sim/surface/edits.ts
+ * `computeSurfacePaths`). Progress: 0 once the height field is built, 1 at the end (the core
+ * routine reports none in between).
+ */
+export function runSurfacePaths(spec: SurfaceSceneSpec, onProgress: Progress): SurfacePathsWork {
+  const surface = createSurface(spec.surface);
+  if (!surface.ok) return { ok: false, message: surface.error.message };
+  onProgress(0);
+  let work: SurfacePathsWork;
+  try {
+    work = {
+      ok: true,
+      paths: computeSurfacePathsData(surface.surface, spec.a, spec.b, SCENE_LIMITS.surfaceGrid),
+    };
+  } catch (error) {
+    work = { ok: false, message: error instanceof Error ? error.message : String(error) };
+  }
+  onProgress(1);
+  return work;
 }

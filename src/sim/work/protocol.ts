@@ -5,7 +5,10 @@
  * Jobs:
  * - 'fit': a least-squares B-spline fit with its condition estimate (core fitBSpline);
  * - 'curve': a curve's arc-length parametrization (built to the sim's default tolerance, with
- *   stationary pieces taken out as the view does) and its drawn line samples.
+ *   stationary pieces taken out as the view does) and its drawn line samples;
+ * - 'surfacePaths': the Surface panel's four paths between A and B (core/surface `surfacePaths`
+ *   on a SCENE_LIMITS.surfaceGrid grid), as plain data (sim/surface/paths-data.ts: the plane
+ *   cut's curve closure stays behind, its sampled polyline and length come across).
  *
  * One request gets any number of 'progress' messages (fraction done, increasing, ending at 1),
  * then exactly one 'done' or 'failed'. Cancelling is the client's business: a job in a worker
@@ -13,7 +16,8 @@
  * the client terminates the worker and starts a fresh one (client.ts).
  */
 import type { BSplineFit, BSplineFitOptions, TimedSample } from '../../core/fitting/bspline-fit';
-import type { CurveSpec } from '../scene';
+import type { CurveSpec, SurfaceSceneSpec } from '../scene';
+import type { SurfacePathsData } from '../surface/paths-data';
 
 export type FitJobOptions = Omit<BSplineFitOptions, 'onProgress'>;
 
@@ -30,7 +34,17 @@ export type WorkRequest =
       readonly spec: CurveSpec;
       /** Line samples wanted (the view's count for this curve); ≥ 1. */
       readonly lineSamples: number;
+    }
+  | {
+      readonly id: number;
+      readonly kind: 'surfacePaths';
+      readonly spec: SurfaceSceneSpec;
     };
+
+/** What a 'surfacePaths' job gives back: the paths, or why there are none (formula, heights). */
+export type SurfacePathsWork =
+  | { readonly ok: true; readonly paths: SurfacePathsData }
+  | { readonly ok: false; readonly message: string };
 
 /** What a 'curve' job gives back. */
 export interface CurveWork {
@@ -48,6 +62,7 @@ export interface CurveWork {
 export interface WorkResults {
   readonly fit: BSplineFit;
   readonly curve: CurveWork;
+  readonly surfacePaths: SurfacePathsWork;
 }
 
 export type WorkResponse =

@@ -3,15 +3,18 @@
  * (its syntax error shown with a caret at the position), A and B typed or picked with a click on
  * the mesh, the paths between them (plane cut, valley by RK4 descent, the greedy grid walk, the
  * heat-method geodesic) with their lengths, and "ride" to make one a curve that the object
- * follows standing on the surface (up = the surface normal). The paths are computed on the main
- * thread after the panel has said "Computing the paths…" (one task of 0.3–0.5 s on a loaded
- * machine; not yet in the heavy-work worker); the 3D view draws the mesh, contours, A, B and the
+ * follows standing on the surface (up = the surface normal). The paths are computed in the
+ * heavy-work worker (sim/surface/paths-tracker.ts; 0.3–0.5 s on a loaded machine) while the panel
+ * says "Computing the paths…" with the job's progress and the tab keeps running; each edit
+ * cancels the superseded job, and only a finished job's paths are shown. The 3D view draws the mesh, contours, A, B and the
  * paths (scene/surface/surface-layer.ts).
  */
 import type { SurfacePathKind } from '../../sim/scene';
 import {
-  cachedSurfacePaths,
-  surfacePathsOf,
+  sharedSurfacePathsTracker,
+  type SurfacePathsTracker,
+} from '../../sim/surface/paths-tracker';
+import {
   setEndpoint,
   setSurfaceSpec,
   SURFACE_PRESETS,
@@ -130,7 +133,11 @@ function pathTable(context: AppContext) {
   };
 }
 
-export function mountSurfacePanel(container: HTMLElement, context: AppContext): Panel {
+export function mountSurfacePanel(
+  container: HTMLElement,
+  context: AppContext,
+  tracker: SurfacePathsTracker = sharedSurfacePathsTracker(),
+): Panel {
   const store = context.store;
   const root = element('section', { className: 'ml-panel ml-surface-panel' });
   root.setAttribute('aria-label', 'Paths on a surface');
@@ -187,40 +194,34 @@ export function mountSurfacePanel(container: HTMLElement, context: AppContext): 
   container.append(root);
 
   const render = (): void => {
-    const view = surfaceView(store.scene);
+    const state = tracker.stateOf(store.scene.surface ?? null);
+    const view = surfaceView(store.scene, state.kind === 'ready' ? state.outcome : null);
     kind.value = view.choice;
     formulaLabel.hidden = view.choice !== 'expression';
     setInputValue(formula, view.formula);
     error.textContent = view.error ? `${view.error.message}\n${view.error.caret}` : '';
     status.textContent = store.scene.surface
       ? (view.failure ??
-        (view.rows === null ? 'Computing the paths…' : 'Lengths on the surface, scene units.'))
+        (state.kind === 'computing'
+          ? `Computing the paths…${state.progress > 0 ? ` ${Math.round(100 * state.progress)} %` : ''}`
+          : 'Lengths on the surface, scene units.'))
       : 'No surface in the scene: choose one or press Show surface.';
+    root.setAttribute('aria-busy', String(state.kind === 'computing'));
     a.show(view);
     b.show(view);
     paths.show(view);
   };
-  // Paths not computed yet: say so, let the page paint, then compute them (cached per surface
-  // value, shared with the 3D layer) and draw again.
-  let pending = 0;
-  const renderAndCompute = (): void => {
-    render();
-    const spec = store.scene.surface;
-    if (!spec || cachedSurfacePaths(spec) !== null || pending !== 0) return;
-    pending = window.setTimeout(() => {
-      pending = 0;
-      if (store.scene.surface) surfacePathsOf(store.scene.surface);
-      renderAndCompute();
-    }, 0);
-  };
-  renderAndCompute();
-  const unsubscribe = store.subscribe(renderAndCompute);
+  // Each edit asks the tracker for the new surface's paths (a worker job, the superseded one
+  // cancelled); its progress and its result draw the panel again.
+  render();
+  const unsubscribe = store.subscribe(render);
+  const unTracker = tracker.subscribe(render);
   const unTool = pointerTool.onChange(render);
   return {
     dispose() {
       unsubscribe();
+      unTracker();
       unTool();
-      window.clearTimeout(pending);
       if (pointerTool.mode.startsWith('pick')) pointerTool.set('none');
       root.remove();
     },

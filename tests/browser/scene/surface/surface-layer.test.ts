@@ -4,6 +4,7 @@
 import { Raycaster, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { surfaceNormal } from '../../../../src/core/surface/height-field';
+import { createSurfacePathsTracker } from '../../../../src/sim/surface/paths-tracker';
 import { createSurfaceLayer, MESH_SIZE } from '../../../../src/scene/surface/surface-layer';
 import { defaultScene } from '../../../../src/sim/default-scene';
 import {
@@ -18,7 +19,9 @@ const context = { selectedObjectId: null, selectedCurveId: null };
 
 describe('surface layer', () => {
   const scene = withSurface(defaultScene(), DEFAULT_SURFACE);
-  const layer = createSurfaceLayer();
+  // On the calling thread, so the paths are drawn at the first update (the worker path is
+  // tested in tests/browser/work).
+  const layer = createSurfaceLayer(createSurfacePathsTracker({ work: null }));
   layer.update(scene, 0, context);
   const field = surfaceOf(DEFAULT_SURFACE.surface);
   if (!field.ok) throw new Error('preset');
