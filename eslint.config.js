@@ -123,7 +123,7 @@ export default tseslint.config(
     },
   },
   {
-    files: ['src/ui/orientation/panel.ts', 'src/ui/plot/plot.ts'],
+    files: ['src/ui/orientation/panel.ts'],
     rules: { 'max-lines-per-function': 'off' },
   },
 );

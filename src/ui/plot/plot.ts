@@ -39,7 +39,23 @@
  *   or the caller's own summary (`setSummary`).
  */
 import { element } from '../dom';
-import { formatTick, formatValue, niceRange, niceTicks, type AxisRange } from './ticks';
+import { drawAxes, drawCursor, drawHandle, drawMarker, drawSeries } from './draw';
+import {
+  cycledHandle,
+  dataToPixel,
+  fittedRanges,
+  handleAt,
+  HIT_RADIUS_MOUSE,
+  HIT_RADIUS_TOUCH,
+  MARGIN,
+  nudged,
+  pixelToData,
+  plotHeight,
+  plotSummary,
+  plotWidth,
+  type PlotContent,
+} from './model';
+import type { AxisRange } from './ticks';
 
 export type PlotPoint = readonly [x: number, y: number];
 
@@ -147,11 +163,6 @@ export interface Plot {
   dispose(): void;
 }
 
-const MARGIN = { left: 56, right: 14, top: 10, bottom: 40 } as const;
-const HIT_RADIUS_MOUSE = 9;
-const HIT_RADIUS_TOUCH = 18;
-const HANDLE_RADIUS = 5;
-
 let plotCount = 0;
 const plotsByElement = new WeakMap<Element, Plot>();
 
@@ -163,29 +174,35 @@ export function plotOf(node: Element): Plot | undefined {
   return plotsByElement.get(node);
 }
 
-const axisTitle = (axis: AxisSpec): string =>
-  axis.unit ? `${axis.label} (${axis.unit})` : axis.label;
+/** What a plot shows and how it is drawn now; `width`, `x`, `y` are of the last drawing. */
+interface PlotState extends PlotContent {
+  title: string;
+  xAxis: AxisSpec;
+  yAxis: AxisSpec;
+  series: readonly PlotSeries[];
+  markers: readonly PlotMarker[];
+  handles: readonly PlotHandle[];
+  cursor: number | null;
+  customSummary: string | null;
+  width: number;
+  readonly height: number;
+  x: AxisRange;
+  y: AxisRange;
+  /** While a handle is dragged the ranges stay as they are. */
+  frozen: boolean;
+  dragging: { id: string; pointerId: number } | null;
+  selectedByKeyboard: string | null;
+}
 
-export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
-  const id = `ml-plot-${++plotCount}`;
-  let title = options.title;
-  let xAxis: AxisSpec = options.x;
-  let yAxis: AxisSpec = options.y;
-  const height = options.height ?? 180;
-  let series: readonly PlotSeries[] = [];
-  let markers: readonly PlotMarker[] = [];
-  let handles: readonly PlotHandle[] = [];
-  let cursor: number | null = null;
-  let customSummary: string | null = null;
-  let xRange: AxisRange = { min: 0, max: 1 };
-  let yRange: AxisRange = { min: 0, max: 1 };
-  let cssWidth = 0;
-  let frozen = false;
-  let dragging: { id: string; pointerId: number } | null = null;
-  let selectedByKeyboard: string | null = null;
-  let pending = 0;
-  let disposed = false;
+interface PlotParts {
+  readonly figure: HTMLElement;
+  readonly caption: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly legend: HTMLElement;
+  readonly summary: HTMLElement;
+}
 
+function plotParts(id: string, height: number): PlotParts {
   const caption = element('figcaption', { attributes: { id: `${id}-title` } });
   const canvas = element('canvas', {
     attributes: {
@@ -203,363 +220,119 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
     className: 'ml-visually-hidden',
     attributes: { id: `${id}-summary` },
   });
-  const figure = element('figure', { className: 'ml-plot' });
-  figure.append(caption, canvas, legend, summary);
-  container.append(figure);
+  const figure = element('figure', {
+    className: 'ml-plot',
+    children: [caption, canvas, legend, summary],
+  });
+  return { figure, caption, canvas, legend, summary };
+}
 
-  const plotWidth = () => Math.max(1, cssWidth - MARGIN.left - MARGIN.right);
-  const plotHeight = () => Math.max(1, height - MARGIN.top - MARGIN.bottom);
-  const dataToPixel = (x: number, y: number): PlotPoint => [
-    MARGIN.left + ((x - xRange.min) / (xRange.max - xRange.min)) * plotWidth(),
-    MARGIN.top + (1 - (y - yRange.min) / (yRange.max - yRange.min)) * plotHeight(),
-  ];
-  const pixelToData = (px: number, py: number): PlotPoint => [
-    xRange.min + ((px - MARGIN.left) / plotWidth()) * (xRange.max - xRange.min),
-    yRange.min + (1 - (py - MARGIN.top) / plotHeight()) * (yRange.max - yRange.min),
-  ];
+function showText(parts: PlotParts, state: PlotState): void {
+  parts.caption.textContent = state.title;
+  parts.legend.replaceChildren(
+    ...state.series
+      .filter((s) => s.label !== '')
+      .map((s) => {
+        const item = element('li', { text: s.label });
+        // The series' colour (often a sim palette's) as a custom property, not a style attribute.
+        item.style.setProperty('--swatch', s.color);
+        return item;
+      }),
+  );
+  parts.legend.hidden = parts.legend.childElementCount === 0;
+  parts.summary.textContent = state.customSummary ?? plotSummary(state, state);
+}
 
-  function fitRanges(): void {
-    if (frozen) return;
-    const xs: number[] = [];
-    const ys: number[] = [];
-    const take = (x: number, y: number) => {
-      if (Number.isFinite(x)) xs.push(x);
-      if (Number.isFinite(y)) ys.push(y);
-    };
-    for (const s of series) for (const p of s.points) take(p[0], p[1]);
-    for (const m of markers) take(m.x, m.y);
-    for (const h of handles) take(h.x, h.y);
-    xRange = axisRange(xAxis, xs, 6);
-    yRange = axisRange(yAxis, ys, 5);
+function drawPlot(parts: PlotParts, state: PlotState, container: HTMLElement): void {
+  const { canvas } = parts;
+  state.width = canvas.clientWidth || container.clientWidth || 320;
+  const ratio = window.devicePixelRatio || 1;
+  const width = Math.round(state.width * ratio);
+  const backing = Math.round(state.height * ratio);
+  if (canvas.width !== width) canvas.width = width;
+  if (canvas.height !== backing) canvas.height = backing;
+  if (!state.frozen) Object.assign(state, fittedRanges(state));
+  showText(parts, state);
+  // The geometry of this drawing, for tests and tools that point at data on the page.
+  canvas.dataset.plotArea = `${MARGIN.left} ${MARGIN.top} ${plotWidth(state)} ${plotHeight(state)}`;
+  canvas.dataset.xRange = `${state.x.min} ${state.x.max}`;
+  canvas.dataset.yRange = `${state.y.min} ${state.y.max}`;
+  const context = canvas.getContext('2d');
+  if (!context) return;
+  context.setTransform(ratio, 0, 0, ratio, 0, 0);
+  context.clearRect(0, 0, state.width, state.height);
+  const ink = getComputedStyle(parts.figure).color || '#222';
+  drawAxes(context, state, state.xAxis, state.yAxis, ink);
+  context.save();
+  context.beginPath();
+  context.rect(MARGIN.left, MARGIN.top, plotWidth(state), plotHeight(state));
+  context.clip();
+  for (const s of state.series) drawSeries(context, state, s);
+  for (const m of state.markers) drawMarker(context, state, m);
+  drawCursor(context, state, state.cursor);
+  for (const h of state.handles) {
+    drawHandle(context, state, h, ink, h.selected === true || h.id === state.selectedByKeyboard);
   }
+  context.restore();
+}
 
-  function axisRange(axis: AxisSpec, values: number[], defaultCount: number): AxisRange {
-    const count = axis.tickCount ?? defaultCount;
-    let low = Infinity;
-    let high = -Infinity;
-    for (const v of values) {
-      if (v < low) low = v;
-      if (v > high) high = v;
-    }
-    if (axis.min !== undefined && axis.max !== undefined && axis.max > axis.min)
-      return { min: axis.min, max: axis.max };
-    if (low > high) return { min: axis.min ?? 0, max: axis.max ?? 1 };
-    const nice = niceRange(axis.min ?? low, axis.max ?? high, count);
-    return { min: axis.min ?? nice.min, max: axis.max ?? nice.max };
-  }
-
-  function updateText(): void {
-    caption.textContent = title;
-    legend.replaceChildren(
-      ...series
-        .filter((s) => s.label !== '')
-        .map((s) => {
-          const item = element('li', { text: s.label });
-          // The series' colour (often a sim palette's) as a custom property, not a style attribute.
-          item.style.setProperty('--swatch', s.color);
-          return item;
-        }),
-    );
-    legend.hidden = legend.childElementCount === 0;
-    summary.textContent = customSummary ?? generatedSummary();
-  }
-
-  function generatedSummary(): string {
-    const parts = [
-      `${axisTitle(yAxis)} against ${axisTitle(xAxis)}; horizontal axis from ` +
-        `${formatValue(xRange.min)} to ${formatValue(xRange.max)}, vertical axis from ` +
-        `${formatValue(yRange.min)} to ${formatValue(yRange.max)}.`,
-    ];
-    for (const s of series) {
-      const ys = s.points.map((p) => p[1]).filter(Number.isFinite);
-      if (ys.length === 0 || s.label === '') continue;
-      parts.push(
-        `${s.label}: ${s.points.length} points, from ${formatValue(Math.min(...ys))} to ` +
-          `${formatValue(Math.max(...ys))}.`,
-      );
-    }
-    if (markers.length > 0) parts.push(`${markers.length} markers.`);
-    if (handles.length > 0) parts.push(`${handles.length} draggable handles.`);
-    if (cursor !== null) parts.push(`Cursor at ${formatValue(cursor)}.`);
-    return parts.join(' ');
-  }
-
-  function draw(): void {
-    pending = 0;
-    if (disposed) return;
-    cssWidth = canvas.clientWidth || container.clientWidth || 320;
-    const ratio = window.devicePixelRatio || 1;
-    const width = Math.round(cssWidth * ratio);
-    const backing = Math.round(height * ratio);
-    if (canvas.width !== width) canvas.width = width;
-    if (canvas.height !== backing) canvas.height = backing;
-    fitRanges();
-    updateText();
-    // The geometry of this drawing, for tests and tools that point at data on the page.
-    canvas.dataset.plotArea = `${MARGIN.left} ${MARGIN.top} ${plotWidth()} ${plotHeight()}`;
-    canvas.dataset.xRange = `${xRange.min} ${xRange.max}`;
-    canvas.dataset.yRange = `${yRange.min} ${yRange.max}`;
-    const context = canvas.getContext('2d');
-    if (!context) return;
-    context.setTransform(ratio, 0, 0, ratio, 0, 0);
-    context.clearRect(0, 0, cssWidth, height);
-    const ink = getComputedStyle(figure).color || '#222';
-    drawAxes(context, ink);
-    context.save();
-    context.beginPath();
-    context.rect(MARGIN.left, MARGIN.top, plotWidth(), plotHeight());
-    context.clip();
-    for (const s of series) drawSeries(context, s);
-    for (const m of markers) drawMarker(context, m);
-    drawCursor(context);
-    for (const h of handles) drawHandle(context, h, ink);
-    context.restore();
-  }
-
-  function drawAxes(context: CanvasRenderingContext2D, ink: string): void {
-    const left = MARGIN.left;
-    const top = MARGIN.top;
-    const right = left + plotWidth();
-    const bottom = top + plotHeight();
-    const xTicks = niceTicks(xRange, xAxis.tickCount ?? 6);
-    const yTicks = niceTicks(yRange, yAxis.tickCount ?? 5);
-    context.font = '11px system-ui, sans-serif';
-    context.lineWidth = 1;
-    // Grid.
-    context.strokeStyle = 'rgba(128, 128, 128, 0.22)';
-    context.beginPath();
-    for (const v of xTicks.values) {
-      const [px] = dataToPixel(v, 0);
-      context.moveTo(Math.round(px) + 0.5, top);
-      context.lineTo(Math.round(px) + 0.5, bottom);
-    }
-    for (const v of yTicks.values) {
-      const [, py] = dataToPixel(0, v);
-      context.moveTo(left, Math.round(py) + 0.5);
-      context.lineTo(right, Math.round(py) + 0.5);
-    }
-    context.stroke();
-    // Frame and ticks.
-    context.strokeStyle = ink;
-    context.fillStyle = ink;
-    context.beginPath();
-    context.moveTo(left + 0.5, top);
-    context.lineTo(left + 0.5, bottom + 0.5);
-    context.lineTo(right, bottom + 0.5);
-    context.stroke();
-    context.beginPath();
-    context.textAlign = 'center';
-    context.textBaseline = 'top';
-    for (const v of xTicks.values) {
-      const px = Math.round(dataToPixel(v, 0)[0]) + 0.5;
-      context.moveTo(px, bottom);
-      context.lineTo(px, bottom + 4);
-      context.fillText(formatTick(v, xTicks.step), px, bottom + 6);
-    }
-    context.textAlign = 'right';
-    context.textBaseline = 'middle';
-    for (const v of yTicks.values) {
-      const py = Math.round(dataToPixel(0, v)[1]) + 0.5;
-      context.moveTo(left - 4, py);
-      context.lineTo(left, py);
-      context.fillText(formatTick(v, yTicks.step), left - 6, py);
-    }
-    context.stroke();
-    // Axis titles with units.
-    context.textAlign = 'center';
-    context.textBaseline = 'bottom';
-    context.fillText(axisTitle(xAxis), left + plotWidth() / 2, height - 2);
-    context.save();
-    context.translate(11, top + plotHeight() / 2);
-    context.rotate(-Math.PI / 2);
-    context.textBaseline = 'middle';
-    context.fillText(axisTitle(yAxis), 0, 0);
-    context.restore();
-  }
-
-  function drawSeries(context: CanvasRenderingContext2D, s: PlotSeries): void {
-    const width = s.width ?? 2;
-    context.strokeStyle = s.color;
-    context.fillStyle = s.color;
-    if (s.style === 'points') {
-      for (const [x, y] of s.points) {
-        if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-        const [px, py] = dataToPixel(x, y);
-        context.beginPath();
-        context.arc(px, py, width, 0, 2 * Math.PI);
-        context.fill();
-      }
-      return;
-    }
-    context.lineWidth = width;
-    context.lineJoin = 'round';
-    context.setLineDash(s.dash ? [...s.dash] : []);
-    context.beginPath();
-    let open = false;
-    for (const [x, y] of s.points) {
-      if (!Number.isFinite(x) || !Number.isFinite(y)) {
-        open = false;
-        continue;
-      }
-      const [px, py] = dataToPixel(x, y);
-      if (open) context.lineTo(px, py);
-      else context.moveTo(px, py);
-      open = true;
-    }
-    context.stroke();
-    context.setLineDash([]);
-  }
-
-  function drawShape(
-    context: CanvasRenderingContext2D,
-    shape: 'circle' | 'square' | 'diamond',
-    px: number,
-    py: number,
-    r: number,
-  ): void {
-    context.beginPath();
-    if (shape === 'square') context.rect(px - r, py - r, 2 * r, 2 * r);
-    else if (shape === 'diamond') {
-      context.moveTo(px, py - r * 1.3);
-      context.lineTo(px + r * 1.3, py);
-      context.lineTo(px, py + r * 1.3);
-      context.lineTo(px - r * 1.3, py);
-      context.closePath();
-    } else context.arc(px, py, r, 0, 2 * Math.PI);
-  }
-
-  function drawMarker(context: CanvasRenderingContext2D, m: PlotMarker): void {
-    if (!Number.isFinite(m.x) || !Number.isFinite(m.y)) return;
-    const [px, py] = dataToPixel(m.x, m.y);
-    const r = m.size ?? 3.5;
-    context.fillStyle = m.color;
-    context.strokeStyle = m.color;
-    if (m.shape === 'tick') {
-      context.lineWidth = 1.5;
-      context.beginPath();
-      context.moveTo(px, py - r * 2);
-      context.lineTo(px, py + r * 2);
-      context.stroke();
-    } else {
-      drawShape(context, m.shape ?? 'circle', px, py, r);
-      context.fill();
-    }
-    if (m.label) {
-      context.textAlign = 'left';
-      context.textBaseline = 'bottom';
-      context.fillText(m.label, px + r + 2, py - 2);
-    }
-  }
-
-  function drawCursor(context: CanvasRenderingContext2D): void {
-    if (cursor === null || !Number.isFinite(cursor)) return;
-    const px = Math.round(dataToPixel(cursor, 0)[0]);
-    context.strokeStyle = '#e8590c';
-    context.lineWidth = 2;
-    context.setLineDash([]);
-    context.beginPath();
-    context.moveTo(px, MARGIN.top);
-    context.lineTo(px, MARGIN.top + plotHeight());
-    context.stroke();
-  }
-
-  function drawHandle(context: CanvasRenderingContext2D, h: PlotHandle, ink: string): void {
-    const [px, py] = dataToPixel(h.x, h.y);
-    if (h.anchor) {
-      const [ax, ay] = dataToPixel(h.anchor[0], h.anchor[1]);
-      context.strokeStyle = h.color;
-      context.lineWidth = 1;
-      context.setLineDash([3, 2]);
-      context.beginPath();
-      context.moveTo(ax, ay);
-      context.lineTo(px, py);
-      context.stroke();
-      context.setLineDash([]);
-    }
-    const selected = h.selected || h.id === selectedByKeyboard;
-    drawShape(context, h.shape ?? 'circle', px, py, selected ? HANDLE_RADIUS + 1.5 : HANDLE_RADIUS);
-    context.fillStyle = selected ? h.color : '#fff';
-    context.fill();
-    context.strokeStyle = selected ? ink : h.color;
-    context.lineWidth = 2;
-    context.stroke();
-  }
-
-  const schedule = () => {
-    if (pending === 0 && !disposed) pending = requestAnimationFrame(draw);
-  };
-
-  // Pointer interaction with handles.
-  function localPoint(event: PointerEvent | MouseEvent): PlotPoint {
+/** Pointer and keyboard input on the canvas; returns the function that removes the listeners. */
+function bindInput(
+  canvas: HTMLCanvasElement,
+  state: PlotState,
+  options: PlotOptions,
+  schedule: () => void,
+): () => void {
+  const localPoint = (event: PointerEvent | MouseEvent): PlotPoint => {
     const box = canvas.getBoundingClientRect();
     return [event.clientX - box.left, event.clientY - box.top];
-  }
-
-  function handleAt(px: number, py: number, radius: number): PlotHandle | null {
-    let best: PlotHandle | null = null;
-    let bestDistance = radius * radius;
-    // Later handles are drawn on top, so they win ties.
-    for (const h of handles) {
-      const [hx, hy] = dataToPixel(h.x, h.y);
-      const d = (hx - px) ** 2 + (hy - py) ** 2;
-      if (d <= bestDistance) {
-        best = h;
-        bestDistance = d;
-      }
-    }
-    return best;
-  }
-
-  function emitDrag(id: string, x: number, y: number, phase: HandleDragEvent['phase']): void {
+  };
+  const dataAt = (event: PointerEvent | MouseEvent): PlotPoint =>
+    pixelToData(state, ...localPoint(event));
+  const emitDrag = (id: string, x: number, y: number, phase: HandleDragEvent['phase']): void =>
     options.onHandleDrag?.({ id, x, y, phase });
-  }
-
   // Capture keeps the drag alive outside the canvas; a synthetic event has no active pointer.
-  function capture(pointerId: number, on: boolean): void {
+  const capture = (pointerId: number, on: boolean): void => {
     try {
       if (on) canvas.setPointerCapture(pointerId);
       else canvas.releasePointerCapture(pointerId);
     } catch {
       // Not an active pointer (synthetic events): dragging still works inside the canvas.
     }
-  }
-
+  };
   const onPointerDown = (event: PointerEvent) => {
-    if (handles.length === 0 || event.button > 0) return;
+    if (state.handles.length === 0 || event.button > 0) return;
     const [px, py] = localPoint(event);
     const radius = event.pointerType === 'touch' ? HIT_RADIUS_TOUCH : HIT_RADIUS_MOUSE;
-    const hit = handleAt(px, py, radius);
-    selectedByKeyboard = hit?.id ?? null;
+    const hit = handleAt(state, state.handles, px, py, radius);
+    state.selectedByKeyboard = hit?.id ?? null;
     options.onHandleSelect?.(hit?.id ?? null);
     if (!hit) return;
     event.preventDefault();
     canvas.focus({ preventScroll: true });
-    dragging = { id: hit.id, pointerId: event.pointerId };
-    frozen = true;
+    state.dragging = { id: hit.id, pointerId: event.pointerId };
+    state.frozen = true;
     capture(event.pointerId, true);
-    const [x, y] = pixelToData(px, py);
-    emitDrag(hit.id, x, y, 'start');
+    emitDrag(hit.id, ...pixelToData(state, px, py), 'start');
   };
   const onPointerMove = (event: PointerEvent) => {
-    if (!dragging || event.pointerId !== dragging.pointerId) {
-      if (handles.length > 0) {
+    if (!state.dragging || event.pointerId !== state.dragging.pointerId) {
+      if (state.handles.length > 0) {
         const [px, py] = localPoint(event);
-        if (handleAt(px, py, HIT_RADIUS_MOUSE)) canvas.dataset.cursor = 'grab';
-        else delete canvas.dataset.cursor;
+        if (handleAt(state, state.handles, px, py, HIT_RADIUS_MOUSE)) {
+          canvas.dataset.cursor = 'grab';
+        } else delete canvas.dataset.cursor;
       }
       return;
     }
-    const [px, py] = localPoint(event);
-    const [x, y] = pixelToData(px, py);
-    emitDrag(dragging.id, x, y, 'move');
+    emitDrag(state.dragging.id, ...dataAt(event), 'move');
   };
   const onPointerUp = (event: PointerEvent) => {
-    if (!dragging || event.pointerId !== dragging.pointerId) return;
-    const [px, py] = localPoint(event);
-    const [x, y] = pixelToData(px, py);
-    const id = dragging.id;
-    dragging = null;
-    frozen = false;
+    if (!state.dragging || event.pointerId !== state.dragging.pointerId) return;
+    const [x, y] = dataAt(event);
+    const id = state.dragging.id;
+    state.dragging = null;
+    state.frozen = false;
     capture(event.pointerId, false);
     emitDrag(id, x, y, 'end');
     schedule();
@@ -567,63 +340,94 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
   const onDoubleClick = (event: MouseEvent) => {
     if (!options.onDoubleClick) return;
     const [px, py] = localPoint(event);
-    if (px < MARGIN.left || px > MARGIN.left + plotWidth()) return;
-    const [x, y] = pixelToData(px, py);
-    options.onDoubleClick(x, y);
+    if (px < MARGIN.left || px > MARGIN.left + plotWidth(state)) return;
+    options.onDoubleClick(...pixelToData(state, px, py));
   };
   const onKeyDown = (event: KeyboardEvent) => {
-    const arrows: Record<string, PlotPoint> = {
-      ArrowLeft: [-1, 0],
-      ArrowRight: [1, 0],
-      ArrowUp: [0, 1],
-      ArrowDown: [0, -1],
-    };
-    const direction = arrows[event.key];
+    const handles = state.handles;
     const selected =
-      handles.find((h) => h.selected) ?? handles.find((h) => h.id === selectedByKeyboard);
-    if (direction && selected) {
+      handles.find((h) => h.selected) ?? handles.find((h) => h.id === state.selectedByKeyboard);
+    const target = selected ? nudged(selected, event.key, event.shiftKey, state) : null;
+    if (selected && target) {
       event.preventDefault();
-      const factor = event.shiftKey ? 0.1 : 0.01;
-      const x = selected.x + direction[0] * factor * (xRange.max - xRange.min);
-      const y = selected.y + direction[1] * factor * (yRange.max - yRange.min);
       emitDrag(selected.id, selected.x, selected.y, 'start');
-      emitDrag(selected.id, x, y, 'move');
-      emitDrag(selected.id, x, y, 'end');
+      emitDrag(selected.id, ...target, 'move');
+      emitDrag(selected.id, ...target, 'end');
       return;
     }
-    if (event.key === 'Tab' || handles.length === 0) {
-      options.onKeyDown?.(event);
-      return;
-    }
-    if (event.key === 'n' || event.key === 'p') {
+    if (handles.length > 0 && (event.key === 'n' || event.key === 'p')) {
       // Cycle through the handles without a pointer (and keep the key from the app's shortcuts).
       event.preventDefault();
-      const index = handles.findIndex((h) => h.id === (selected?.id ?? ''));
-      const step = event.key === 'n' ? 1 : -1;
-      const next = handles[(index + step + handles.length) % handles.length]!;
-      selectedByKeyboard = next.id;
+      const next = cycledHandle(handles, selected?.id ?? null, event.key);
+      state.selectedByKeyboard = next.id;
       options.onHandleSelect?.(next.id);
       schedule();
       return;
     }
     options.onKeyDown?.(event);
   };
+  const listeners = [
+    ['pointerdown', onPointerDown],
+    ['pointermove', onPointerMove],
+    ['pointerup', onPointerUp],
+    ['pointercancel', onPointerUp],
+    ['dblclick', onDoubleClick],
+    ['keydown', onKeyDown],
+  ] as const;
+  for (const [type, listener] of listeners)
+    canvas.addEventListener(type, listener as EventListener);
+  return () => {
+    for (const [type, listener] of listeners) {
+      canvas.removeEventListener(type, listener as EventListener);
+    }
+  };
+}
 
-  canvas.addEventListener('pointerdown', onPointerDown);
-  canvas.addEventListener('pointermove', onPointerMove);
-  canvas.addEventListener('pointerup', onPointerUp);
-  canvas.addEventListener('pointercancel', onPointerUp);
-  canvas.addEventListener('dblclick', onDoubleClick);
-  canvas.addEventListener('keydown', onKeyDown);
+export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
+  const state: PlotState = {
+    title: options.title,
+    xAxis: options.x,
+    yAxis: options.y,
+    series: [],
+    markers: [],
+    handles: [],
+    cursor: null,
+    customSummary: null,
+    width: 0,
+    height: options.height ?? 180,
+    x: { min: 0, max: 1 },
+    y: { min: 0, max: 1 },
+    frozen: false,
+    dragging: null,
+    selectedByKeyboard: null,
+  };
+  let pending = 0;
+  let disposed = false;
+  const parts = plotParts(`ml-plot-${++plotCount}`, state.height);
+  const { figure, canvas } = parts;
+  container.append(figure);
 
+  const draw = (): void => {
+    pending = 0;
+    if (!disposed) drawPlot(parts, state, container);
+  };
+  const schedule = () => {
+    if (pending === 0 && !disposed) pending = requestAnimationFrame(draw);
+  };
+  /** Set a field of the state and redraw on the next frame. */
+  const set = <K extends keyof PlotState>(key: K, value: PlotState[K]): void => {
+    state[key] = value;
+    schedule();
+  };
+  const unbind = bindInput(canvas, state, options, schedule);
   const resize = new ResizeObserver(() => schedule());
   resize.observe(figure);
 
   const updateInteractivity = () => {
-    const interactive = handles.length > 0 || options.onDoubleClick !== undefined;
+    const interactive = state.handles.length > 0 || options.onDoubleClick !== undefined;
     canvas.tabIndex = interactive ? 0 : -1;
     // Touch drags move handles instead of scrolling the panel.
-    if (handles.length > 0) canvas.dataset.touch = 'none';
+    if (state.handles.length > 0) canvas.dataset.touch = 'none';
     else delete canvas.dataset.touch;
   };
   updateInteractivity();
@@ -631,66 +435,47 @@ export function createPlot(container: HTMLElement, options: PlotOptions): Plot {
   const plot: Plot = {
     element: figure,
     canvas,
-    setSeries(next) {
-      series = next;
-      schedule();
-    },
-    setMarkers(next) {
-      markers = next;
-      schedule();
-    },
+    setSeries: (next) => set('series', next),
+    setMarkers: (next) => set('markers', next),
     setHandles(next) {
-      handles = next;
-      if (dragging && !handles.some((h) => h.id === dragging!.id)) {
-        dragging = null;
-        frozen = false;
+      state.handles = next;
+      if (state.dragging && !next.some((h) => h.id === state.dragging!.id)) {
+        state.dragging = null;
+        state.frozen = false;
       }
       updateInteractivity();
       schedule();
     },
     setCursor(x) {
-      if (x === cursor) return;
-      cursor = x;
-      schedule();
+      if (x !== state.cursor) set('cursor', x);
     },
     setAxes(x, y) {
-      if (x) xAxis = { ...xAxis, ...x };
-      if (y) yAxis = { ...yAxis, ...y };
+      if (x) state.xAxis = { ...state.xAxis, ...x };
+      if (y) state.yAxis = { ...state.yAxis, ...y };
       schedule();
     },
-    setTitle(next) {
-      title = next;
-      schedule();
-    },
-    setSummary(next) {
-      customSummary = next;
-      schedule();
-    },
+    setTitle: (next) => set('title', next),
+    setSummary: (next) => set('customSummary', next),
     render() {
       if (pending !== 0) cancelAnimationFrame(pending);
       draw();
     },
     get series() {
-      return series;
+      return state.series;
     },
     get handles() {
-      return handles;
+      return state.handles;
     },
     get range() {
-      return { x: xRange, y: yRange };
+      return { x: state.x, y: state.y };
     },
-    dataToPixel,
-    pixelToData,
+    dataToPixel: (x, y) => dataToPixel(state, x, y),
+    pixelToData: (px, py) => pixelToData(state, px, py),
     dispose() {
       disposed = true;
       if (pending !== 0) cancelAnimationFrame(pending);
       resize.disconnect();
-      canvas.removeEventListener('pointerdown', onPointerDown);
-      canvas.removeEventListener('pointermove', onPointerMove);
-      canvas.removeEventListener('pointerup', onPointerUp);
-      canvas.removeEventListener('pointercancel', onPointerUp);
-      canvas.removeEventListener('dblclick', onDoubleClick);
-      canvas.removeEventListener('keydown', onKeyDown);
+      unbind();
       figure.remove();
     },
   };
