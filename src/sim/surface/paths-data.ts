@@ -6,7 +6,11 @@
  * are kept. The other three paths are plain data already.
  */
 import {
-  surfacePaths,
+  gridDescent,
+  heatGeodesic,
+  planeCut,
+  sampleGrid,
+  steepestDescent,
   type DescentPath,
   type GridPath,
   type HeatGeodesic,
@@ -37,10 +41,29 @@ export function surfacePathsData(paths: SurfacePaths): SurfacePathsData {
   return { planeCut, valley: paths.valley, greedy: paths.greedy, geodesic: paths.geodesic };
 }
 
-/** core/surface `surfacePaths` on a `grid` × `grid` grid, as plain data. */
-export const computeSurfacePathsData = (
+/**
+ * core/surface `surfacePaths` on a `grid` × `grid` grid, as plain data: the same four calls in
+ * the same order (tests/browser/work checks the result equals `surfacePaths`'s), reporting the
+ * fraction done after each (weights: the plane cut and the descent are quick, the grid sample,
+ * and above all the heat method's two solves, are the bulk).
+ */
+export function computeSurfacePathsData(
   surface: HeightField,
   a: readonly [number, number],
   b: readonly [number, number],
   grid: number,
-): SurfacePathsData => surfacePathsData(surfacePaths(surface, a, b, { grid }));
+  onProgress: (fraction: number) => void = () => {},
+): SurfacePathsData {
+  const size = Math.max(3, Math.floor(grid));
+  const cut = planeCut(surface, a, b);
+  onProgress(0.05);
+  const valley = steepestDescent(surface, a, { target: b });
+  onProgress(0.1);
+  const sampled = sampleGrid(surface, size, size);
+  onProgress(0.2);
+  const greedy = gridDescent(sampled, a, b);
+  onProgress(0.25);
+  const geodesic = heatGeodesic(surface, sampled, a, b);
+  onProgress(1);
+  return surfacePathsData({ planeCut: cut, valley, greedy, geodesic });
+}

@@ -59,8 +59,7 @@ export function runCurve(spec: CurveSpec, lineSamples: number, onProgress: Progr
 
 /**
  * The surface's four paths between A and B (the same computation as sim/surface/edits.ts
- * `computeSurfacePaths`). Progress: 0 once the height field is built, 1 at the end (the core
- * routine reports none in between).
+ * `computeSurfacePaths`), with the fraction done after each of the four paths.
  */
 export function runSurfacePaths(spec: SurfaceSceneSpec, onProgress: Progress): SurfacePathsWork {
   const surface = createSurface(spec.surface);
@@ -70,7 +69,13 @@ export function runSurfacePaths(spec: SurfaceSceneSpec, onProgress: Progress): S
   try {
     work = {
       ok: true,
-      paths: computeSurfacePathsData(surface.surface, spec.a, spec.b, SCENE_LIMITS.surfaceGrid),
+      paths: computeSurfacePathsData(
+        surface.surface,
+        spec.a,
+        spec.b,
+        SCENE_LIMITS.surfaceGrid,
+        onProgress,
+      ),
     };
   } catch (error) {
     work = { ok: false, message: error instanceof Error ? error.message : String(error) };

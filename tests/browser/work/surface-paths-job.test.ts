@@ -50,6 +50,9 @@ describe('surface paths job', () => {
     expect(outcome.value.paths).toEqual(surfacePathsData(here));
     expect(here.planeCut.ok && outcome.value.paths.planeCut.ok).toBe(true);
     expect(progress.at(-1)).toBe(1);
+    for (let i = 1; i < progress.length; i++) {
+      expect(progress[i]!).toBeGreaterThanOrEqual(progress[i - 1]!);
+    }
     // A blocked thread would run no 5 ms timer until the job ended.
     expect(ticks).toBeGreaterThan(millis / 50);
   });
