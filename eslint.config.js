@@ -122,8 +122,4 @@ export default tseslint.config(
       'max-lines-per-function': ['error', { max: 150, skipBlankLines: true, skipComments: true }],
     },
   },
-  {
-    files: ['src/ui/orientation/panel.ts'],
-    rules: { 'max-lines-per-function': 'off' },
-  },
 );

@@ -9,10 +9,10 @@
  * turned with the rotate gizmo in the 3D view (the context's `orientationGizmo`): the panel tells
  * it which key is selected, and offers its on/off switch and its axes.
  *
- * Every change is one commit to the store: undoable, and part of the link.
+ * This file is the DOM part, as small builders; the texts and what each key input does are the
+ * view model, model.ts. Every change is one commit to the store: undoable, and part of the link.
  */
-import { evaluateObject } from '../../sim/evaluate';
-import type { MovingObject, OrientationMethod } from '../../sim/scene';
+import type { MovingObject, OrientationMethod, OrientationSpec } from '../../sim/scene';
 import { clampFrame } from '../../sim/timeline';
 import {
   GHOST_METHODS,
@@ -21,252 +21,289 @@ import {
   METHOD_LABELS,
   ORIENTATION_METHODS,
 } from '../../sim/orientation/palette';
-import { angleFrom } from '../../core/rotation/rotation-vector';
-import { orientationAt } from '../../sim/orientation/paths';
 import type { AppContext, Panel } from '../context';
 import { button, checkbox, element, labelled, PANEL_BUTTON, PANEL_LABEL } from '../dom';
 import {
   moveKey,
   panelObject,
-  putKey,
-  removeKey,
   setField,
   setKeyRotation,
   withOrientation,
 } from '../../sim/orientation/edits';
 import { createKeyEditor } from './key-editor';
 import { createOrientationPlots, orientationCurves, type OrientationCurves } from './plots';
-import { ORIENTATION_PRESETS } from '../../sim/orientation/presets';
+import { ORIENTATION_PRESETS, type OrientationPreset } from '../../sim/orientation/presets';
+import {
+  addKeyAction,
+  deleteKeyAction,
+  keptSelection,
+  keyItems,
+  plotHint,
+  readoutText,
+  type KeyAction,
+} from './model';
 
-const DEGREES_PER_RADIAN = 180 / Math.PI;
+type Change = (edit: Parameters<typeof withOrientation>[2]) => void;
 
-export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): Panel {
-  const root = element('section', { className: 'ml-panel orientation-panel' });
-  root.setAttribute('aria-label', 'Orientation');
-  const heading = element('h2', { text: 'Orientation' });
-  const objectLine = element('p', { className: 'ml-note' });
-  const empty = element('p', {
-    text: 'There is no moving object yet: add one to the scene to key its orientation.',
-    className: 'ml-note',
-  });
-  const body = element('div');
-  body.classList.add('ml-contents');
-  root.append(heading, objectLine, empty, body);
-  container.append(root);
-
-  let object: MovingObject | null = null;
-  let selectedFrame: number | null = null;
-
-  const change = (edit: Parameters<typeof withOrientation>[2]): void => {
-    if (!object) return;
-    const id = object.id;
-    ctx.store.update((scene) => withOrientation(scene, id, edit));
-  };
-
-  // Mode, method, path, ghosts.
-  const modeSelect = element('select');
-  for (const [value, label] of [
-    ['keys', 'Interpolate orientation keys'],
-    ['tangent', 'Face along the path (tangent)'],
-  ] as const) {
+function selectOf<V extends string>(
+  entries: readonly (readonly [V, string])[],
+  onChange: (value: V) => void,
+): HTMLSelectElement {
+  const select = element('select');
+  for (const [value, label] of entries) {
     const option = element('option', { text: label });
     option.value = value;
-    modeSelect.append(option);
+    select.append(option);
   }
-  modeSelect.addEventListener('change', () =>
-    change((spec) => setField(spec, 'mode', modeSelect.value as 'keys' | 'tangent')),
+  select.addEventListener('change', () => onChange(select.value as V));
+  return select;
+}
+
+function ghostLegend(): HTMLElement {
+  const legend = element('ul', {
+    className: 'orientation-legend',
+    attributes: { 'aria-label': 'Ghost colours' },
+  });
+  for (const method of GHOST_METHODS) {
+    const swatch = element('span', { className: 'ml-swatch' });
+    // The colour is the sim palette's (the ghosts in the 3D view use the same).
+    swatch.style.setProperty('--swatch', METHOD_COLORS[method]);
+    legend.append(
+      element('li', {
+        children: [
+          swatch,
+          element('strong', { text: `${METHOD_LABELS[method]}: ` }),
+          element('span', { text: METHOD_DESCRIPTIONS[method], className: 'ml-note' }),
+        ],
+      }),
+    );
+  }
+  return legend;
+}
+
+/** Mode, method, path and ghosts. */
+function interpolationControls(change: Change) {
+  const modeSelect = selectOf(
+    [
+      ['keys', 'Interpolate orientation keys'],
+      ['tangent', 'Face along the path (tangent)'],
+    ] as const,
+    (mode) => change((spec) => setField(spec, 'mode', mode)),
   );
-  const methodSelect = element('select');
-  for (const method of ORIENTATION_METHODS) {
-    const option = element('option', { text: METHOD_LABELS[method] });
-    option.value = method;
-    methodSelect.append(option);
-  }
-  methodSelect.addEventListener('change', () =>
-    change((spec) => setField(spec, 'method', methodSelect.value as OrientationMethod)),
+  const methodSelect = selectOf<OrientationMethod>(
+    ORIENTATION_METHODS.map((method) => [method, METHOD_LABELS[method]] as const),
+    (method) => change((spec) => setField(spec, 'method', method)),
   );
   const methodNote = element('p', { className: 'ml-note' });
   const longPath = checkbox((checked) => change((spec) => setField(spec, 'longPath', checked)));
   const ghosts = checkbox((checked) => change((spec) => setField(spec, 'ghosts', checked)));
-  const legend = element('ul', { className: 'orientation-legend' });
-  legend.setAttribute('aria-label', 'Ghost colours');
-  for (const method of GHOST_METHODS) {
-    const item = element('li');
-    const swatch = element('span');
-    swatch.classList.add('ml-swatch');
-    // The colour is the sim palette's (the ghosts in the 3D view use the same).
-    swatch.style.setProperty('--swatch', METHOD_COLORS[method]);
-    item.append(
-      swatch,
-      element('strong', { text: `${METHOD_LABELS[method]}: ` }),
-      element('span', { text: METHOD_DESCRIPTIONS[method], className: 'ml-note' }),
-    );
-    legend.append(item);
-  }
-  const controls = element('div');
-  controls.classList.add('ml-stack');
-  controls.append(
-    labelled('Mode ', modeSelect, PANEL_LABEL),
-    labelled('Method ', methodSelect, PANEL_LABEL),
-    methodNote,
-    labelled(' Take the long way round (q₂ → −q₂)', longPath, PANEL_LABEL),
-    labelled(' Show lerp, nlerp and slerp ghosts', ghosts, PANEL_LABEL),
-    legend,
-  );
+  const legend = ghostLegend();
+  const controls = element('div', {
+    className: 'ml-stack',
+    children: [
+      labelled('Mode ', modeSelect, PANEL_LABEL),
+      labelled('Method ', methodSelect, PANEL_LABEL),
+      methodNote,
+      labelled(' Take the long way round (q₂ → −q₂)', longPath, PANEL_LABEL),
+      labelled(' Show lerp, nlerp and slerp ghosts', ghosts, PANEL_LABEL),
+      legend,
+    ],
+  });
   // The checkbox goes before its text.
   for (const input of [longPath, ghosts]) input.parentElement?.prepend(input);
-
-  // Presets.
-  const presets = element('div', { className: 'ml-row' });
-  presets.setAttribute('role', 'group');
-  presets.setAttribute('aria-label', 'Presets');
-  const presetNote = element('p', { className: 'ml-note' });
-  for (const preset of ORIENTATION_PRESETS) {
-    const node = button(
-      preset.label,
-      preset.description,
-      () => {
-        if (!object) return;
-        const frames = ctx.store.scene.timeline.frames;
-        selectedFrame = null;
-        change(() => preset.spec(frames));
-        render();
-        presetNote.textContent = preset.description;
-        ctx.notify(`Preset: ${preset.label}`, 'info');
-      },
-      PANEL_BUTTON,
-    );
-    presets.append(node);
-  }
-
-  // Keys.
-  const keyList = element('ol', { className: 'orientation-keys' });
-  keyList.setAttribute('aria-label', 'Orientation keys');
-  const addButton = button(
-    'Add key at current frame',
-    'Add an orientation key at the current frame, from the object’s orientation now',
-    () => addKey(),
-    PANEL_BUTTON,
-  );
-  const deleteButton = button(
-    'Delete selected key',
-    'Delete the selected orientation key',
-    () => deleteKey(),
-    PANEL_BUTTON,
-  );
-  const keyButtons = element('div', { className: 'ml-row' });
-  keyButtons.append(addButton, deleteButton);
-  const keyNote = element('p', { className: 'ml-note' });
-
-  const editor = createKeyEditor({
-    moveKey(from, to) {
-      if (!object) return null;
-      const moved = moveKey(object.orientation, from, to);
-      if (moved === null)
-        return `There is already a key at frame ${to}: delete it first or pick another frame.`;
-      selectedFrame = to;
-      change(() => moved);
-      return null;
+  return {
+    element: controls,
+    show(spec: OrientationSpec): void {
+      modeSelect.value = spec.mode;
+      methodSelect.value = spec.method;
+      methodNote.textContent = METHOD_DESCRIPTIONS[spec.method];
+      longPath.checked = spec.longPath;
+      ghosts.checked = spec.ghosts;
+      legend.hidden = !spec.ghosts;
     },
-    setRotation(frame, q) {
-      change((spec) => setKeyRotation(spec, frame, q));
-    },
+  };
+}
+
+function presetRow(apply: (preset: OrientationPreset) => void): HTMLElement {
+  return element('div', {
+    className: 'ml-row',
+    attributes: { role: 'group', 'aria-label': 'Presets' },
+    children: ORIENTATION_PRESETS.map((preset) =>
+      button(preset.label, preset.description, () => apply(preset), PANEL_BUTTON),
+    ),
   });
+}
 
-  // The rotate gizmo in the 3D view, when the app has one.
-  const gizmo = ctx.orientationGizmo;
+type GizmoKey = { objectId: string; frame: number } | null;
+
+/** The rotate gizmo's switch and axes, and the key it turns (told only when it changed). */
+function gizmoControls(gizmo: AppContext['orientationGizmo']) {
   const gizmoOn = checkbox((checked) => gizmo?.setEnabled(checked));
-  const gizmoSpace = element('select');
+  const gizmoSpace = selectOf(
+    [
+      ['local', 'the key’s own axes'],
+      ['world', 'the world’s x, y, z'],
+    ] as const,
+    (space) => gizmo?.setSpace(space),
+  );
   gizmoSpace.setAttribute('aria-label', 'Gizmo axes');
-  for (const [value, label] of [
-    ['local', 'the key’s own axes'],
-    ['world', 'the world’s x, y, z'],
-  ] as const) {
-    const option = element('option', { text: label });
-    option.value = value;
-    gizmoSpace.append(option);
-  }
-  gizmoSpace.addEventListener('change', () =>
-    gizmo?.setSpace(gizmoSpace.value as 'local' | 'world'),
-  );
-  const gizmoControls = element('div', { className: 'orientation-gizmo-controls' });
-  gizmoControls.classList.add('ml-stack');
-  gizmoControls.append(
-    labelled(' Rotate gizmo in the 3D view (R; Esc leaves it)', gizmoOn, PANEL_LABEL),
-    labelled('Rings about ', gizmoSpace, PANEL_LABEL),
-    element('p', {
-      text: 'Drag a ring to turn the selected key about that axis, the outer ring to turn it about the line of sight, inside the rings to turn it freely. The gizmo sits where the object is at the key’s frame. One drag is one undo step.',
-      className: 'ml-note',
-    }),
-  );
+  const controls = element('div', {
+    className: 'orientation-gizmo-controls ml-stack',
+    children: [
+      labelled(' Rotate gizmo in the 3D view (R; Esc leaves it)', gizmoOn, PANEL_LABEL),
+      labelled('Rings about ', gizmoSpace, PANEL_LABEL),
+      element('p', {
+        text: 'Drag a ring to turn the selected key about that axis, the outer ring to turn it about the line of sight, inside the rings to turn it freely. The gizmo sits where the object is at the key’s frame. One drag is one undo step.',
+        className: 'ml-note',
+      }),
+    ],
+  });
   gizmoOn.parentElement?.prepend(gizmoOn);
-  gizmoControls.hidden = gizmo === undefined;
-  const showGizmo = (): void => {
+  controls.hidden = gizmo === undefined;
+  const show = (): void => {
     if (!gizmo) return;
     gizmoOn.checked = gizmo.enabled;
     gizmoSpace.value = gizmo.space;
     gizmoSpace.disabled = !gizmo.enabled;
   };
-  showGizmo();
-  let gizmoKey: { objectId: string; frame: number } | null = null;
-  /** Tells the gizmo the selected key, when it changed. */
-  const selectGizmoKey = (next: { objectId: string; frame: number } | null): void => {
-    if (next?.objectId === gizmoKey?.objectId && next?.frame === gizmoKey?.frame) return;
-    gizmoKey = next;
-    gizmo?.selectKey(next);
+  show();
+  let gizmoKey: GizmoKey = null;
+  return {
+    element: controls,
+    show,
+    selectKey(next: GizmoKey): void {
+      if (next?.objectId === gizmoKey?.objectId && next?.frame === gizmoKey?.frame) return;
+      gizmoKey = next;
+      gizmo?.selectKey(next);
+    },
+  };
+}
+
+/** The key list's items: a toggle button per key (pressed when selected), or 'No keys yet.'. */
+function keyListItems(
+  spec: OrientationSpec,
+  selected: number | null,
+  pick: (frame: number) => void,
+): HTMLLIElement[] {
+  if (spec.keys.length === 0)
+    return [element('li', { text: 'No keys yet.', className: 'ml-note' })];
+  return keyItems(spec).map((item) => {
+    const node = button(
+      item.label,
+      `Select the key at frame ${item.frame}`,
+      () => pick(item.frame),
+      PANEL_BUTTON,
+    );
+    node.setAttribute('aria-pressed', String(item.frame === selected));
+    return element('li', { children: [node] });
+  });
+}
+
+/** The selected key's editor: a move to a frame that has a key is refused with a message. */
+function keyEditorOf(
+  currentSpec: () => OrientationSpec | null,
+  select: (frame: number) => void,
+  change: Change,
+) {
+  return createKeyEditor({
+    moveKey(from, to) {
+      const spec = currentSpec();
+      if (!spec) return null;
+      const moved = moveKey(spec, from, to);
+      if (moved === null)
+        return `There is already a key at frame ${to}: delete it first or pick another frame.`;
+      select(to);
+      change(() => moved);
+      return null;
+    },
+    setRotation: (frame, q) => change((spec) => setKeyRotation(spec, frame, q)),
+  });
+}
+
+export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): Panel {
+  const objectLine = element('p', { className: 'ml-note' });
+  const empty = element('p', {
+    text: 'There is no moving object yet: add one to the scene to key its orientation.',
+    className: 'ml-note',
+  });
+  const body = element('div', { className: 'ml-contents' });
+  const root = element('section', {
+    className: 'ml-panel orientation-panel',
+    attributes: { 'aria-label': 'Orientation' },
+    children: [element('h2', { text: 'Orientation' }), objectLine, empty, body],
+  });
+  container.append(root);
+
+  let object: MovingObject | null = null;
+  let selectedFrame: number | null = null;
+  const change: Change = (edit) => {
+    if (!object) return;
+    const id = object.id;
+    ctx.store.update((scene) => withOrientation(scene, id, edit));
+  };
+  const act = (action: KeyAction | null): void => {
+    if (!action) return;
+    selectedFrame = action.selected;
+    change(action.edit);
+    keyNote.textContent = action.note;
   };
 
+  const interpolation = interpolationControls(change);
+  const presetNote = element('p', { className: 'ml-note' });
+  const presets = presetRow((preset) => {
+    if (!object) return;
+    const frames = ctx.store.scene.timeline.frames;
+    selectedFrame = null;
+    change(() => preset.spec(frames));
+    render();
+    presetNote.textContent = preset.description;
+    ctx.notify(`Preset: ${preset.label}`, 'info');
+  });
+  const keyList = element('ol', {
+    className: 'orientation-keys',
+    attributes: { 'aria-label': 'Orientation keys' },
+  });
+  const addButton = button(
+    'Add key at current frame',
+    'Add an orientation key at the current frame, from the object’s orientation now',
+    () => object && act(addKeyAction(ctx.store.scene, object, ctx.getFrame())),
+    PANEL_BUTTON,
+  );
+  const deleteButton = button(
+    'Delete selected key',
+    'Delete the selected orientation key',
+    () => object && act(deleteKeyAction(object.orientation, selectedFrame)),
+    PANEL_BUTTON,
+  );
+  const keyNote = element('p', { className: 'ml-note' });
+  const editor = keyEditorOf(
+    () => object?.orientation ?? null,
+    (frame) => (selectedFrame = frame),
+    change,
+  );
+  const gizmo = gizmoControls(ctx.orientationGizmo);
   const readout = element('p', { className: 'orientation-readout' });
   const plotsHost = element('div');
   const plots = createOrientationPlots(plotsHost);
-  const plotHint = element('p', { className: 'ml-note' });
+  const plotHintLine = element('p', { className: 'ml-note' });
 
   body.append(
     element('h3', { text: 'Interpolation' }),
-    controls,
+    interpolation.element,
     element('h3', { text: 'Presets' }),
     presets,
     presetNote,
     element('h3', { text: 'Keys' }),
     keyList,
-    keyButtons,
+    element('div', { className: 'ml-row', children: [addButton, deleteButton] }),
     keyNote,
     editor.element,
-    gizmoControls,
+    gizmo.element,
     element('h3', { text: 'Compare the methods' }),
     readout,
-    plotHint,
+    plotHintLine,
     plotsHost,
   );
-
-  function addKey(): void {
-    if (!object) return;
-    const scene = ctx.store.scene;
-    const frame = Math.round(clampFrame(scene.timeline, ctx.getFrame()));
-    const spec = object.orientation;
-    const keyed = spec.mode === 'keys' && spec.keys.length > 0;
-    // The object's orientation now: interpolated between its keys, or facing along the path.
-    const q = keyed
-      ? orientationAt(spec, frame, spec.method)!.rotation
-      : evaluateObject(scene, object, frame).orientation;
-    const existed = spec.keys.some((k) => k.frame === frame);
-    selectedFrame = frame;
-    change((current) => setField(putKey(current, { frame, q }), 'mode', 'keys'));
-    keyNote.textContent = existed
-      ? `Key at frame ${frame} set to the orientation now.`
-      : `Key added at frame ${frame}.`;
-  }
-
-  function deleteKey(): void {
-    if (!object || selectedFrame === null) return;
-    const keys = object.orientation.keys;
-    const index = keys.findIndex((k) => k.frame === selectedFrame);
-    if (index < 0) return;
-    const frame = selectedFrame;
-    selectedFrame = keys[index + 1]?.frame ?? keys[index - 1]?.frame ?? null;
-    change((spec) => removeKey(spec, frame));
-    keyNote.textContent = `Key at frame ${frame} deleted.`;
-  }
 
   let curves: OrientationCurves | null = null;
   let curvesFor: { spec: unknown; frames: number } | null = null;
@@ -281,84 +318,49 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     body.hidden = object === null;
     if (!object) {
       objectLine.textContent = '';
-      selectGizmoKey(null);
+      gizmo.selectKey(null);
       return;
     }
     const spec = object.orientation;
+    const frames = scene.timeline.frames;
     objectLine.textContent = `Object: ${object.name}`;
-    modeSelect.value = spec.mode;
-    methodSelect.value = spec.method;
-    methodNote.textContent = METHOD_DESCRIPTIONS[spec.method];
-    longPath.checked = spec.longPath;
-    ghosts.checked = spec.ghosts;
-    legend.hidden = !spec.ghosts;
-
-    if (selectedFrame !== null && !spec.keys.some((k) => k.frame === selectedFrame))
-      selectedFrame = null;
+    interpolation.show(spec);
+    selectedFrame = keptSelection(spec, selectedFrame);
     keyList.replaceChildren(
-      ...spec.keys.map((key, i) => {
-        const item = element('li');
-        const angle = angleFrom(spec.keys[0]!.q, key.q) * DEGREES_PER_RADIAN;
-        const pick = button(
-          `frame ${key.frame}${i === 0 ? ' (first key)' : ` · ${angle.toFixed(1)}° from the first`}`,
-          `Select the key at frame ${key.frame}`,
-          () => {
-            selectedFrame = key.frame;
-            render();
-          },
-          PANEL_BUTTON,
-        );
-        pick.setAttribute('aria-pressed', String(key.frame === selectedFrame));
-        item.append(pick);
-        return item;
+      ...keyListItems(spec, selectedFrame, (frame) => {
+        selectedFrame = frame;
+        render();
       }),
     );
-    if (spec.keys.length === 0)
-      keyList.append(element('li', { text: 'No keys yet.', className: 'ml-note' }));
     deleteButton.disabled = selectedFrame === null;
-    selectGizmoKey(selectedFrame === null ? null : { objectId: object.id, frame: selectedFrame });
-    editor.show(spec.keys.find((k) => k.frame === selectedFrame) ?? null, scene.timeline.frames);
-
-    if (!curvesFor || curvesFor.spec !== spec || curvesFor.frames !== scene.timeline.frames) {
-      curvesFor = { spec, frames: scene.timeline.frames };
-      curves = spec.keys.length >= 2 ? orientationCurves(spec, scene.timeline.frames) : null;
+    gizmo.selectKey(selectedFrame === null ? null : { objectId: object.id, frame: selectedFrame });
+    editor.show(spec.keys.find((k) => k.frame === selectedFrame) ?? null, frames);
+    if (!curvesFor || curvesFor.spec !== spec || curvesFor.frames !== frames) {
+      curvesFor = { spec, frames };
+      curves = spec.keys.length >= 2 ? orientationCurves(spec, frames) : null;
       plots.setCurves(
         curves,
-        scene.timeline.frames,
+        frames,
         spec.keys.map((k) => k.frame),
       );
     }
-    plotHint.textContent =
-      spec.mode !== 'keys'
-        ? 'The object faces along the path; switch the mode to keys (or add a key) to interpolate.'
-        : spec.keys.length < 2
-          ? 'Add at least two keys to compare the methods.'
-          : 'All methods on the same keys; the object itself uses the method chosen above.';
+    plotHintLine.textContent = plotHint(spec);
     renderFrame(ctx.getFrame());
   }
 
   function renderFrame(frame: number): void {
     plots.setCursor(frame);
-    if (!object || !curves) {
-      readout.textContent = '';
-      return;
-    }
-    const spec = object.orientation;
-    const at = clampFrame(ctx.store.scene.timeline, frame);
-    const first = spec.keys[0]!.q;
-    const parts = GHOST_METHODS.map((method) => {
-      const state = orientationAt(spec, at, method)!;
-      return `${METHOD_LABELS[method]} ${(angleFrom(first, state.rotation) * DEGREES_PER_RADIAN).toFixed(1)}°`;
-    });
-    const lerp = orientationAt(spec, at, 'lerp')!;
-    readout.textContent = `Frame ${at.toFixed(0)}, angle from the first key: ${parts.join(', ')}; |q| of lerp ${lerp.norm.toFixed(3)}.`;
+    readout.textContent =
+      object && curves
+        ? readoutText(object.orientation, clampFrame(ctx.store.scene.timeline, frame))
+        : '';
   }
 
   const unsubscribe = [
     ctx.store.subscribe(() => render()),
     ctx.onSelection(() => render()),
     ctx.onFrame((frame) => renderFrame(frame)),
-    gizmo?.onChange(showGizmo) ?? (() => undefined),
+    ctx.orientationGizmo?.onChange(gizmo.show) ?? (() => undefined),
   ];
   render();
 
@@ -366,7 +368,7 @@ export function mountOrientationPanel(container: HTMLElement, ctx: AppContext): 
     dispose() {
       for (const stop of unsubscribe) stop();
       // The gizmo turns the panel's selected key: with the panel closed there is none.
-      selectGizmoKey(null);
+      gizmo.selectKey(null);
       plots.dispose();
       root.remove();
     },
