@@ -9,7 +9,12 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { decodeScene } from '../src/sim/sharing/codec';
-import { fuzzLinks, generator, isCaughtException, mutate } from '../tests/sim/sharing/link-mutations';
+import {
+  fuzzLinks,
+  generator,
+  isCaughtException,
+  mutate,
+} from '../tests/sim/sharing/link-mutations';
 import type { BenchmarkSuite } from './suite';
 
 const CASES = 100_000;

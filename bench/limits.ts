@@ -14,7 +14,12 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fitBSpline } from '../src/core/fitting/bspline-fit';
 import { curveOf, parametrizationOf } from '../src/sim/build-curve';
-import { decodeScene, encodeScene, encodeText, MAX_LINK_CHARACTERS } from '../src/sim/sharing/codec';
+import {
+  decodeScene,
+  encodeScene,
+  encodeText,
+  MAX_LINK_CHARACTERS,
+} from '../src/sim/sharing/codec';
 import { createCurveSpec, createObject, createScene, defaultScene } from '../src/sim/default-scene';
 import { SCENE_LIMITS as L } from '../src/sim/limits';
 import { buildHash } from '../src/sim/sharing/link';
