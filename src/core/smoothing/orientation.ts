@@ -7,7 +7,7 @@
  * 2. filter the four components with the weights of any linear smoother (its end mode too);
  * 3. renormalize each result (rotation/quaternion.ts `normalize`).
  * For samples close together this is the first-order approximation of a weighted mean on the
- * sphere (the chordal L² mean): error O(θ²) in the angle spread θ of a window. Degenerate input:
+ * sphere (the chordal L² mean): error O(θ²) in the angle spread θ of one window; degenerate input:
  * a filtered sum of norm 0 (opposed samples the alignment could not fix, e.g. a 180° flip
  * within one sample step) falls back to the aligned input sample; `fallbacks` counts them.
  * NaN or ±Infinity in a sample raises RangeError. O(N(2m + 1)).

@@ -49,7 +49,7 @@ export const SAVITZKY_GOLAY_MODES: readonly SavitzkyGolayMode[] = [
 export interface SavitzkyGolayOptions {
   /** Odd window length 2m + 1. */
   readonly window: number;
-  /** Polynomial degree p, 0 ≤ p < window. */
+  /** Polynomial degree p, 0 ≤ p < the window length */
   readonly order: number;
   /** Default 'interp', like SciPy. */
   readonly mode?: SavitzkyGolayMode;
